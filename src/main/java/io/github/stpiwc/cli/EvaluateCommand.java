@@ -1,0 +1,204 @@
+package io.github.stpiwc.cli;
+
+import io.github.stpiwc.InputException;
+import io.github.stpiwc.eval.DatasetReport;
+import io.github.stpiwc.eval.Evaluator;
+import io.github.stpiwc.eval.GroundTruth;
+import io.github.stpiwc.eval.ReportFormats;
+import io.github.stpiwc.eval.TrackReport;
+import io.github.stpiwc.eval.VariantScore;
+import io.github.stpiwc.gpx.AtomicFile;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.OsmReader;
+import io.github.stpiwc.trajectory.Trajectory;
+import io.github.stpiwc.trajectory.TripReader;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import me.tongfei.progressbar.ProgressBar;
+import me.tongfei.progressbar.ProgressBarBuilder;
+import me.tongfei.progressbar.ProgressBarStyle;
+import picocli.CommandLine.ArgGroup;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code evaluate}: the thesis's validation tables, computed against the true route. */
+@Command(name = "evaluate", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Score each variant, and the nearest-segment reference, against the true route "
+                + "(2 on the route, 1 right direction, -1 wrong; points over 50 m from the route are not judged).",
+            "One trip (--osm, --trip, --truth) or a folder of track folders in the Kubicka layout (--dataset)."})
+final class EvaluateCommand implements Callable<Integer> {
+
+    static final class Single {
+        @Option(names = "--osm", required = true, paramLabel = "FILE", description = "OSM XML road map.")
+        Path osm;
+
+        @Option(names = "--trip", required = true, paramLabel = "FILE", description = "The trip (CSV or GPX).")
+        Path trip;
+
+        @Option(names = "--truth", required = true, paramLabel = "ROUTE.csv",
+                description = "The true route: seq,arc_index,way_id,from_node_id,to_node_id,direction.")
+        Path truth;
+    }
+
+    static final class Dataset {
+        @Option(names = "--dataset", required = true, paramLabel = "DIR",
+                description = "Folder of track folders, each with map.osm, track.csv and ground_truth_route.csv.")
+        Path dir;
+
+        @Option(names = "--tracks", split = ",", paramLabel = "NAME",
+                description = "Only these track folders (comma-separated; default: all).")
+        List<String> tracks;
+
+        @Option(names = "--exclude", split = ",", paramLabel = "NAME",
+                description = "Leave out these track folders (comma-separated).")
+        List<String> exclude;
+    }
+
+    static final class Source {
+        @ArgGroup(exclusive = false)
+        Single single;
+
+        @ArgGroup(exclusive = false)
+        Dataset dataset;
+    }
+
+    @Spec
+    CommandSpec spec;
+
+    @ArgGroup(exclusive = true, multiplicity = "1")
+    Source source;
+
+    @Option(names = "--no-nearest", description = "Leave out the nearest-segment reference row.")
+    boolean noNearest;
+
+    @Option(names = "--json", paramLabel = "FILE", description = "Also write the report as JSON.")
+    Path json;
+
+    @Option(names = "--per-point", paramLabel = "FILE", description = "Also write every judged point with its score (CSV).")
+    Path perPoint;
+
+    @Mixin
+    MatchingOptions matching;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        Evaluator evaluator = new Evaluator(matching.matchOptions());
+        var variants = matching.variantSet();
+        var tripOptions = matching.tripOptions();
+        OsmReader reader = new OsmReader(matching.roadProfile());
+        List<Track> tracks = source.single != null
+                ? List.of(new Track(source.single.trip.getFileName().toString(), source.single.osm, source.single.trip,
+                        source.single.truth))
+                : listTracks(source.dataset);
+        List<TrackReport> reports = new ArrayList<>();
+        try (ProgressBar bar = progressBar(tracks.size())) {
+            for (Track t : tracks) {
+                RoadNetwork network = reader.read(t.osm);
+                Trajectory trip = new TripReader(tripOptions).read(t.trip);
+                GroundTruth truth = GroundTruth.read(t.truth);
+                reports.add(evaluator.evaluate(t.name, network, trip, truth, variants, !noNearest));
+                if (bar != null) {
+                    bar.step();
+                    bar.setExtraMessage(t.name);
+                }
+            }
+        }
+        DatasetReport report = new DatasetReport(reports);
+        if (reports.size() > 1) {
+            out.println("Goodness % (share of judged points on the true route) per track:");
+            out.println(perTrackTable(report));
+        }
+        Map<String, Double> medians = new LinkedHashMap<>();
+        for (String m : report.matchers()) {
+            medians.put(m, report.medianGoodnessPct(m));
+        }
+        int judged = report.pooled().values().stream().mapToInt(VariantScore::judged).max().orElse(0);
+        out.printf(Locale.ROOT, "%s (%d tracks, %d judged points):%n", reports.size() > 1 ? "Pooled" : "Track "
+                + reports.get(0).track(), reports.size(), judged);
+        out.print(ReportFormats.table(report.pooled(), reports.size() > 1 ? medians : null));
+        if (json != null) {
+            AtomicFile.write(json, p -> ReportFormats.writeJson(p, report));
+        }
+        if (perPoint != null) {
+            AtomicFile.write(perPoint, p -> ReportFormats.writePerPoint(p, report));
+        }
+        return ExitCodes.OK;
+    }
+
+    private static String perTrackTable(DatasetReport report) {
+        StringBuilder sb = new StringBuilder("| track    | points |");
+        List<String> matchers = report.matchers();
+        for (String m : matchers) {
+            sb.append(String.format(Locale.ROOT, " %7s |", m));
+        }
+        sb.append('\n').append("|----------|--------|");
+        sb.append("---------|".repeat(matchers.size())).append('\n');
+        for (TrackReport t : report.tracks()) {
+            VariantScore first = t.scores().values().iterator().next();
+            sb.append(String.format(Locale.ROOT, "| %-8s | %6d |", t.track(), first.judged()));
+            for (String m : matchers) {
+                VariantScore s = t.scores().get(m);
+                sb.append(String.format(Locale.ROOT, " %7.2f |", s == null ? Double.NaN : s.goodnessPct()));
+            }
+            sb.append('\n');
+        }
+        return sb.toString();
+    }
+
+    private ProgressBar progressBar(int total) {
+        if (System.console() == null || total < 2) {
+            return null;
+        }
+        return new ProgressBarBuilder().setTaskName("tracks").setInitialMax(total)
+                .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(250).build();
+    }
+
+    private record Track(String name, Path osm, Path trip, Path truth) {
+    }
+
+    private static List<Track> listTracks(Dataset d) {
+        if (!Files.isDirectory(d.dir)) {
+            throw new InputException(d.dir, 0, 0, "not a folder");
+        }
+        List<Track> out = new ArrayList<>();
+        try (DirectoryStream<Path> s = Files.newDirectoryStream(d.dir, Files::isDirectory)) {
+            for (Path p : s) {
+                String name = p.getFileName().toString();
+                if ((d.tracks == null || d.tracks.contains(name)) && (d.exclude == null || !d.exclude.contains(name))
+                        && Files.exists(p.resolve("map.osm")) && Files.exists(p.resolve("track.csv"))
+                        && Files.exists(p.resolve("ground_truth_route.csv"))) {
+                    out.add(new Track(name, p.resolve("map.osm"), p.resolve("track.csv"),
+                            p.resolve("ground_truth_route.csv")));
+                }
+            }
+        } catch (IOException e) {
+            throw new InputException(d.dir, 0, 0, "cannot list: " + e.getMessage());
+        }
+        out.sort((a, b) -> a.name.compareTo(b.name));
+        if (d.tracks != null) {
+            for (String want : d.tracks) {
+                if (out.stream().noneMatch(t -> t.name.equals(want))) {
+                    throw new InputException(d.dir.resolve(want), 0, 0,
+                            "no such track folder (with map.osm, track.csv and ground_truth_route.csv)");
+                }
+            }
+        }
+        if (out.isEmpty()) {
+            throw new InputException(d.dir, 0, 0, "no track folder with map.osm, track.csv and ground_truth_route.csv");
+        }
+        return out;
+    }
+}

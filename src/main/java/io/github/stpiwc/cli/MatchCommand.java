@@ -1,0 +1,124 @@
+package io.github.stpiwc.cli;
+
+import io.github.stpiwc.gpx.GpxWriter;
+import io.github.stpiwc.gpx.MatchesCsv;
+import io.github.stpiwc.gpx.OutputDirectory;
+import io.github.stpiwc.gpx.OutputException;
+import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.MatchResult;
+import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.TripMatcher;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.OsmLoadReport;
+import io.github.stpiwc.osm.OsmReader;
+import io.github.stpiwc.trajectory.Trajectory;
+import io.github.stpiwc.trajectory.TripReader;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.time.LocalDateTime;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code match}: matches one trip on one map and writes the GPX files and matches.csv. */
+@Command(name = "match", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Match a GPS trip onto the roads of an OSM extract with the STP-IWC variants.",
+            "Writes one GPX file per matched point and variant (yyyy_MM_dd_HH_mm_ss_XX_candidates_number_N.gpx) "
+                + "and matches.csv into the output folder, all or nothing, and one summary line per variant.",
+            "With neither --osm nor --trip it runs on the sample bundled in data/."})
+final class MatchCommand implements Callable<Integer> {
+
+    static final Path SAMPLE_OSM = Path.of("data", "kubicka", "00000051", "map.osm");
+    static final Path SAMPLE_TRIP = Path.of("data", "thesis-format", "00000051_matlab_it.csv");
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--osm", paramLabel = "FILE",
+            description = "OSM XML road map, .osm or .osm.gz (default: ${DEFAULT-VALUE}).")
+    Path osm = SAMPLE_OSM;
+
+    @Option(names = "--trip", paramLabel = "FILE",
+            description = "The trip: MATLAB Mobile CSV export, plain CSV (timestamp, latitude, longitude[, speed]) "
+                    + "or GPX track (default: ${DEFAULT-VALUE}).")
+    Path trip = SAMPLE_TRIP;
+
+    @Option(names = "--out", paramLabel = "DIR", defaultValue = "gpx-out",
+            description = "Output folder, created if missing (default: ${DEFAULT-VALUE}).")
+    Path out;
+
+    @Option(names = "--no-gpx", description = "Write only matches.csv, no per-candidate GPX files.")
+    boolean noGpx;
+
+    @Mixin
+    MatchingOptions matching;
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter stdout = spec.commandLine().getOut();
+        var options = matching.matchOptions();
+        var variants = matching.variantSet();
+        var tripOptions = matching.tripOptions();
+        var profile = matching.roadProfile();
+        try (OutputDirectory dir = OutputDirectory.open(out, LocalDateTime.now())) {
+            OsmReader reader = new OsmReader(profile);
+            RoadNetwork network = reader.read(osm);
+            Trajectory t = new TripReader(tripOptions).read(trip);
+            requireMatchable(t);
+            Map<Variant, MatchResult> results = new TripMatcher(network, options).match(t, variants);
+            int files = 0;
+            if (!noGpx) {
+                for (MatchResult r : results.values()) {
+                    for (MatchedPoint p : r.points()) {
+                        if (p.isMatched()) {
+                            GpxWriter.write(dir.stage(GpxWriter.fileName(dir.stamp(), p)), p);
+                            files++;
+                        }
+                    }
+                }
+            }
+            MatchesCsv.write(dir.stage("matches.csv"), results.values());
+            dir.commit();
+            OsmLoadReport load = reader.lastReport();
+            stdout.printf(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways kept, %d cut at "
+                            + "missing nodes)%n", osm, load.segments(), load.roadNodes(), profile.cliName(),
+                    load.waysKept(), load.waysSeen(), load.waysCut());
+            stdout.printf(Locale.ROOT, "trip %s: %d points%s%n", trip, t.size(),
+                    t.skippedRows() > 0 ? ", " + t.skippedRows() + " bad rows skipped" : "");
+            for (MatchResult r : results.values()) {
+                stdout.println(summaryLine(r));
+            }
+            stdout.printf(Locale.ROOT, "wrote %d GPX files and matches.csv to %s (run %s)%n", files, out, dir.stamp());
+            return ExitCodes.OK;
+        } catch (IOException e) {
+            throw new OutputException(out + ": cannot write (" + e.getMessage() + ")");
+        }
+    }
+
+    static void requireMatchable(Trajectory t) {
+        if (t.size() < 3) {
+            throw new NothingToMatchException(t.source() + ": " + t.size() + " point" + (t.size() == 1 ? "" : "s")
+                    + ": nothing to match (STP-IWC needs at least 3: the window of two fixes matches the third)");
+        }
+    }
+
+    /** One line per variant: points asked, matched, unmatched (and why), matching time. */
+    static String summaryLine(MatchResult r) {
+        int asked = r.points().size();
+        int matched = r.matched();
+        StringBuilder sb = new StringBuilder(String.format(Locale.ROOT, "%-4s %d points, %d matched, %d unmatched",
+                r.variant().code() + ":", asked, matched, asked - matched));
+        if (asked > matched) {
+            sb.append(String.format(Locale.ROOT, " (%d no candidate, %d time not increasing)", r.noCandidate(),
+                    r.timeNotIncreasing()));
+        }
+        sb.append(String.format(Locale.ROOT, ", %.1f ms", r.totalNanos() / 1e6));
+        return sb.toString();
+    }
+}

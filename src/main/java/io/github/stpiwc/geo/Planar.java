@@ -1,0 +1,81 @@
+package io.github.stpiwc.geo;
+
+/** Plane geometry in metres shared by the window, the scorers and the evaluation. */
+public final class Planar {
+
+    private Planar() {
+    }
+
+    /**
+     * Distance from point P to the segment AB, not to its infinite line (spec section 6: equation
+     * 3-12 measured to the line lets a far collinear segment tie with the right one) [m].
+     */
+    public static double pointSegmentDistance(double px, double py, double ax, double ay, double bx, double by) {
+        double vx = bx - ax;
+        double vy = by - ay;
+        double len2 = vx * vx + vy * vy;
+        double t = len2 == 0 ? 0 : ((px - ax) * vx + (py - ay) * vy) / len2;
+        if (t < 0) {
+            t = 0;
+        } else if (t > 1) {
+            t = 1;
+        }
+        return Math.hypot(px - (ax + t * vx), py - (ay + t * vy));
+    }
+
+    /**
+     * Whether segment AB meets the axis-aligned rectangle [minX, maxX] × [minY, maxY], border
+     * included (Liang-Barsky clipping).
+     */
+    public static boolean segmentIntersectsRect(double ax, double ay, double bx, double by,
+                                                double minX, double minY, double maxX, double maxY) {
+        double t0 = 0;
+        double t1 = 1;
+        double dx = bx - ax;
+        double dy = by - ay;
+        double[] p = {-dx, dx, -dy, dy};
+        double[] q = {ax - minX, maxX - ax, ay - minY, maxY - ay};
+        for (int i = 0; i < 4; i++) {
+            if (p[i] == 0) {
+                if (q[i] < 0) {
+                    return false;
+                }
+            } else {
+                double r = q[i] / p[i];
+                if (p[i] < 0) {
+                    if (r > t1) {
+                        return false;
+                    }
+                    if (r > t0) {
+                        t0 = r;
+                    }
+                } else {
+                    if (r < t0) {
+                        return false;
+                    }
+                    if (r < t1) {
+                        t1 = r;
+                    }
+                }
+            }
+        }
+        return true;
+    }
+
+    /**
+     * The angle between a direction and a road (spec section 6) [rad]: for a oneway road the angle
+     * between the direction and the driving direction, in [0, π]; for a two-way road the angle to
+     * whichever orientation is closer, in [0, π/2].
+     *
+     * @param directionRad direction of travel, as {@code atan2(dy, dx)} [rad]
+     * @param roadRad      the road's driving (or way-order) direction, as {@code atan2(dy, dx)} [rad]
+     * @param oneway       whether only {@code roadRad} may be driven
+     */
+    public static double angleToRoad(double directionRad, double roadRad, boolean oneway) {
+        double diff = Math.abs(directionRad - roadRad) % (2 * Math.PI);
+        if (diff > Math.PI) {
+            diff = 2 * Math.PI - diff;
+        }
+        return oneway ? diff : Math.min(diff, Math.PI - diff);
+    }
+}

@@ -1,0 +1,46 @@
+package io.github.stpiwc.iwc;
+
+import java.util.Locale;
+
+/** The four IWC variants of the thesis (sections 3.2 and 3.3), by their file-name codes. */
+public enum Variant {
+    /** IWC with constant weights, thesis section 3.3.1, Algorithm 4. */
+    S0("S0"),
+    /** Generalized IWC, thesis section 3.3.2, Algorithm 5. */
+    GV("GV"),
+    /** Advanced IWC, thesis section 3.3.3, Algorithm 6. */
+    AV("AV"),
+    /** Classic STP-IWC, thesis section 3.2, Algorithm 3. */
+    IWC("iwc");
+
+    private final String code;
+
+    Variant(String code) {
+        this.code = code;
+    }
+
+    /** The code in file names and tables: S0, GV, AV or iwc. */
+    public String code() {
+        return code;
+    }
+
+    /** Whether the variant's score is a cost (lower wins) rather than a weight (higher wins). */
+    public boolean lowerWins() {
+        return this == S0 || this == GV;
+    }
+
+    /** The variant of a code, case-insensitive. */
+    public static Variant ofCode(String code) {
+        for (Variant v : values()) {
+            if (v.code.equalsIgnoreCase(code.trim())) {
+                return v;
+            }
+        }
+        throw new IllegalArgumentException("unknown variant '" + code + "': choose one of S0, GV, AV, iwc, all");
+    }
+
+    @Override
+    public String toString() {
+        return code.toLowerCase(Locale.ROOT).equals("iwc") ? "iwc" : code;
+    }
+}

@@ -1,0 +1,99 @@
+package io.github.stpiwc.network;
+
+/**
+ * A road segment: the edge between two consecutive nodes of a kept OSM way (spec section 2).
+ * Equality is identity, as JGraphT needs for the parallel edges of a {@code Multigraph}.
+ */
+public final class RoadEdge {
+
+    private final int index;
+    private final long wayId;
+    private final int segmentIndex;
+    private final RoadNode first;
+    private final RoadNode second;
+    private final String highway;
+    private final String name;
+    private final Oneway oneway;
+
+    /**
+     * @param index        dense index of the segment in its network, from 0
+     * @param wayId        the OSM way id
+     * @param segmentIndex position of the segment in the way: it joins way nodes i and i+1
+     * @param first        the node the way lists first
+     * @param second       the node the way lists second
+     * @param highway      the way's {@code highway} value
+     * @param name         the way's {@code name}, or an empty string
+     * @param oneway       which directions may be driven
+     */
+    public RoadEdge(int index, long wayId, int segmentIndex, RoadNode first, RoadNode second,
+                    String highway, String name, Oneway oneway) {
+        this.index = index;
+        this.wayId = wayId;
+        this.segmentIndex = segmentIndex;
+        this.first = first;
+        this.second = second;
+        this.highway = highway;
+        this.name = name;
+        this.oneway = oneway;
+    }
+
+    public int index() {
+        return index;
+    }
+
+    public long wayId() {
+        return wayId;
+    }
+
+    public int segmentIndex() {
+        return segmentIndex;
+    }
+
+    /** The node the way lists first. */
+    public RoadNode first() {
+        return first;
+    }
+
+    /** The node the way lists second. */
+    public RoadNode second() {
+        return second;
+    }
+
+    public String highway() {
+        return highway;
+    }
+
+    public String name() {
+        return name;
+    }
+
+    public Oneway oneway() {
+        return oneway;
+    }
+
+    /** Whether only one direction may be driven. */
+    public boolean isOneway() {
+        return oneway != Oneway.NO;
+    }
+
+    /** The node a oneway road is entered at; way order for a two-way road. */
+    public RoadNode drivingSource() {
+        return oneway == Oneway.BACKWARD ? second : first;
+    }
+
+    /** The node a oneway road is left at; way order for a two-way road. */
+    public RoadNode drivingTarget() {
+        return oneway == Oneway.BACKWARD ? first : second;
+    }
+
+    /** Deterministic order for ties (spec section 8): lower (way id, segment index) first. */
+    public int compareTieOrder(RoadEdge other) {
+        int c = Long.compare(wayId, other.wayId);
+        return c != 0 ? c : Integer.compare(segmentIndex, other.segmentIndex);
+    }
+
+    @Override
+    public String toString() {
+        return "way " + wayId + " segment " + segmentIndex + " (" + first.osmId() + "-" + second.osmId() + ")";
+    }
+}

@@ -1,0 +1,143 @@
+package io.github.stpiwc.network;
+
+import io.github.stpiwc.geo.LocalFrame;
+import io.github.stpiwc.geo.Planar;
+import java.util.Collections;
+import java.util.List;
+import java.util.function.Consumer;
+import org.jgrapht.graph.Multigraph;
+import org.locationtech.jts.geom.Envelope;
+import org.locationtech.jts.index.strtree.STRtree;
+
+/**
+ * The road network of spec section 2: a JGraphT {@link Multigraph} of road segments, with its
+ * nodes and segments also held in dense lists, and the segments in a spatial index (a JTS
+ * {@link STRtree} over their bounding boxes in degrees) so that the candidates of a window are
+ * found without scanning the whole graph.
+ */
+public final class RoadNetwork {
+
+    private final Multigraph<RoadNode, RoadEdge> graph;
+    private final List<RoadNode> nodes;
+    private final List<RoadEdge> edges;
+    private final String profile;
+    private final STRtree index;
+
+    /**
+     * @param graph   the road graph, built from {@code nodes} and {@code edges}
+     * @param nodes   every vertex, at its {@link RoadNode#index()}
+     * @param edges   every segment, at its {@link RoadEdge#index()}
+     * @param profile the road profile the network was read with
+     */
+    public RoadNetwork(Multigraph<RoadNode, RoadEdge> graph, List<RoadNode> nodes, List<RoadEdge> edges,
+                       String profile) {
+        this.graph = graph;
+        this.nodes = Collections.unmodifiableList(nodes);
+        this.edges = Collections.unmodifiableList(edges);
+        this.profile = profile;
+        this.index = new STRtree();
+        for (RoadEdge e : edges) {
+            index.insert(envelopeOf(e), e);
+        }
+        if (!edges.isEmpty()) {
+            index.build();
+        }
+    }
+
+    private static Envelope envelopeOf(RoadEdge e) {
+        return new Envelope(e.first().lonDeg(), e.second().lonDeg(), e.first().latDeg(), e.second().latDeg());
+    }
+
+    /** The JGraphT graph: undirected, parallel segments allowed, no self-loops. */
+    public Multigraph<RoadNode, RoadEdge> graph() {
+        return graph;
+    }
+
+    /** Every vertex, indexed by {@link RoadNode#index()}. */
+    public List<RoadNode> nodes() {
+        return nodes;
+    }
+
+    /** Every segment, indexed by {@link RoadEdge#index()}. */
+    public List<RoadEdge> edges() {
+        return edges;
+    }
+
+    /** The road profile the network was read with ({@code car} or {@code all}). */
+    public String profile() {
+        return profile;
+    }
+
+    /**
+     * Visits every segment whose bounding box meets the given box (degrees); the visitor then
+     * decides with exact geometry. Without an index ({@code useIndex = false}) every segment of the
+     * graph is visited, as the thesis's Algorithm 1 (lines 14-20) does.
+     */
+    public void visitSegments(double minLon, double minLat, double maxLon, double maxLat, boolean useIndex,
+                              Consumer<RoadEdge> visitor) {
+        if (!useIndex) {
+            for (RoadEdge e : edges) {
+                visitor.accept(e);
+            }
+            return;
+        }
+        if (edges.isEmpty()) {
+            return;
+        }
+        index.query(new Envelope(minLon, maxLon, minLat, maxLat), item -> visitor.accept((RoadEdge) item));
+    }
+
+    /**
+     * The segment nearest to a point, by distance in metres to the segment (not its line), looked
+     * up in boxes that grow from {@code firstRadiusM} until one holds a segment; ties go to the lower
+     * (way id, segment index). Empty network: {@code null}.
+     */
+    public RoadEdge nearestSegment(double latDeg, double lonDeg, double firstRadiusM) {
+        if (edges.isEmpty()) {
+            return null;
+        }
+        LocalFrame frame = LocalFrame.at(latDeg, lonDeg);
+        NearestVisitor visitor = new NearestVisitor(frame);
+        for (double r = firstRadiusM; ; r *= 2) {
+            double dLat = r / LocalFrame.METRES_PER_DEG_LAT;
+            double dLon = r / frame.metresPerDegLon();
+            visitor.limitM = r;
+            visitSegments(lonDeg - dLon, latDeg - dLat, lonDeg + dLon, latDeg + dLat, true, visitor);
+            // only a segment within r is sure to be the nearest: one outside may be beaten by
+            // a segment whose box lies outside this query
+            if (visitor.best != null && visitor.bestDistanceM <= r) {
+                return visitor.best;
+            }
+            if (r > 4.0e7) {
+                return visitor.best;
+            }
+        }
+    }
+
+    /** Distance from a geographic point to a segment, in a frame at the point [m]. */
+    public static double distanceM(LocalFrame frame, double latDeg, double lonDeg, RoadEdge e) {
+        return Planar.pointSegmentDistance(frame.x(lonDeg), frame.y(latDeg),
+                frame.x(e.first().lonDeg()), frame.y(e.first().latDeg()),
+                frame.x(e.second().lonDeg()), frame.y(e.second().latDeg()));
+    }
+
+    private static final class NearestVisitor implements Consumer<RoadEdge> {
+        private final LocalFrame frame;
+        RoadEdge best;
+        double bestDistanceM = Double.POSITIVE_INFINITY;
+        double limitM;
+
+        NearestVisitor(LocalFrame frame) {
+            this.frame = frame;
+        }
+
+        @Override
+        public void accept(RoadEdge e) {
+            double d = distanceM(frame, frame.lat0Deg(), frame.lon0Deg(), e);
+            if (d < bestDistanceM || (d == bestDistanceM && best != null && e.compareTieOrder(best) < 0)) {
+                best = e;
+                bestDistanceM = d;
+            }
+        }
+    }
+}

@@ -1,0 +1,12 @@
+package io.github.stpiwc.network;
+
+/**
+ * A vertex of the road graph: an OSM node used by a kept way (spec section 2).
+ *
+ * @param index  dense index of the node in its {@link RoadNetwork}, from 0
+ * @param osmId  the OSM node id
+ * @param latDeg latitude [deg]
+ * @param lonDeg longitude [deg]
+ */
+public record RoadNode(int index, long osmId, double latDeg, double lonDeg) {
+}

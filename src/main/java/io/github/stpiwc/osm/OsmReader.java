@@ -1,0 +1,366 @@
+package io.github.stpiwc.osm;
+
+import io.github.stpiwc.InputException;
+import io.github.stpiwc.network.Oneway;
+import io.github.stpiwc.network.RoadEdge;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.network.RoadNode;
+import java.io.BufferedInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.zip.GZIPInputStream;
+import javax.xml.XMLConstants;
+import javax.xml.parsers.ParserConfigurationException;
+import javax.xml.parsers.SAXParser;
+import javax.xml.parsers.SAXParserFactory;
+import org.jgrapht.graph.Multigraph;
+import org.xml.sax.Attributes;
+import org.xml.sax.Locator;
+import org.xml.sax.SAXException;
+import org.xml.sax.SAXParseException;
+import org.xml.sax.helpers.DefaultHandler;
+
+/**
+ * Reads OSM XML ({@code .osm}, or gzip-compressed {@code .osm.gz}) into a {@link RoadNetwork} (spec
+ * section 2) in one streaming SAX pass. Node coordinates are kept in primitive arrays and only the
+ * ways that the {@link RoadProfile} keeps are held until the graph is built. The parser refuses
+ * any DOCTYPE, so external entities (XXE) are never resolved and entity expansion cannot explode.
+ */
+public final class OsmReader {
+
+    private final RoadProfile profile;
+    private OsmLoadReport lastReport;
+
+    public OsmReader(RoadProfile profile) {
+        this.profile = profile;
+    }
+
+    /** What the last {@link #read} kept and dropped. */
+    public OsmLoadReport lastReport() {
+        return lastReport;
+    }
+
+    /**
+     * Reads the road network of a file.
+     *
+     * @throws InputException when the file is missing, not (gzip of) OSM XML, malformed, or holds
+     *                        no road for the profile; the message names file, line and column
+     */
+    public RoadNetwork read(Path file) {
+        Handler handler = new Handler(file);
+        long size;
+        try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
+            size = Files.size(file);
+            InputStream in = maybeGunzip(file, raw);
+            newSecureParser().parse(in, handler);
+        } catch (NoSuchFileException e) {
+            throw new InputException(file, 0, 0, "no such file");
+        } catch (SAXParseException e) {
+            if (e.getException() instanceof InputException ie) {
+                throw ie;
+            }
+            throw new InputException(file, e.getLineNumber(), e.getColumnNumber(), describe(e.getMessage()), e);
+        } catch (SAXException e) {
+            throw new InputException(file, 0, 0, "not OSM XML: " + e.getMessage(), e);
+        } catch (IOException e) {
+            throw new InputException(file, handler.line(), 0, "cannot read: " + e.getMessage(), e);
+        }
+        return handler.build(size);
+    }
+
+    private static InputStream maybeGunzip(Path file, InputStream raw) throws IOException {
+        raw.mark(2);
+        int b0 = raw.read();
+        int b1 = raw.read();
+        raw.reset();
+        boolean gzipMagic = b0 == 0x1f && b1 == 0x8b;
+        if (file.getFileName().toString().endsWith(".gz")) {
+            if (!gzipMagic) {
+                throw new InputException(file, 0, 0, "named .gz but not gzip-compressed");
+            }
+            return new BufferedInputStream(new GZIPInputStream(raw, 1 << 16), 1 << 16);
+        }
+        return gzipMagic ? new BufferedInputStream(new GZIPInputStream(raw, 1 << 16), 1 << 16) : raw;
+    }
+
+    /** A SAX parser that refuses DOCTYPE declarations and never fetches external resources. */
+    public static SAXParser newSecureParser() {
+        try {
+            SAXParserFactory factory = SAXParserFactory.newInstance();
+            factory.setNamespaceAware(false);
+            factory.setValidating(false);
+            factory.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
+            factory.setFeature("http://apache.org/xml/features/disallow-doctype-decl", true);
+            factory.setFeature("http://xml.org/sax/features/external-general-entities", false);
+            factory.setFeature("http://xml.org/sax/features/external-parameter-entities", false);
+            factory.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
+            factory.setXIncludeAware(false);
+            SAXParser parser = factory.newSAXParser();
+            parser.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
+            parser.setProperty(XMLConstants.ACCESS_EXTERNAL_SCHEMA, "");
+            return parser;
+        } catch (ParserConfigurationException | SAXException e) {
+            throw new IllegalStateException("the JDK's SAX parser lacks a security feature", e);
+        }
+    }
+
+    /** Rewords the parser's message where ours says more. */
+    static String describe(String saxMessage) {
+        String m = saxMessage == null ? "malformed XML" : saxMessage;
+        if (m.contains("DOCTYPE")) {
+            return "DOCTYPE declarations are refused (they allow external entities and entity expansion)";
+        }
+        if (m.contains("Premature end of file") || m.contains("must start and end within the same entity")) {
+            return "truncated XML: the file ends inside an element";
+        }
+        if (m.contains("Content is not allowed in prolog")) {
+            return "not XML: " + m;
+        }
+        return "malformed XML: " + m;
+    }
+
+    /** A kept way, until the nodes are all known. */
+    private record KeptWay(long id, long[] refs, String highway, String name, Oneway oneway) {
+    }
+
+    private final class Handler extends DefaultHandler {
+        private final Path file;
+        private Locator locator;
+
+        private final Map<Long, Integer> nodeSlot = new HashMap<>();
+        private double[] lat = new double[1024];
+        private double[] lon = new double[1024];
+        private long[] ids = new long[1024];
+        private int nodeCount;
+
+        private final List<KeptWay> kept = new ArrayList<>();
+        private long waysSeen;
+
+        private boolean inWay;
+        private long wayId;
+        private long[] refs = new long[64];
+        private int refCount;
+        private String highway;
+        private String name;
+        private String onewayTag;
+        private String junction;
+        private String area;
+
+        Handler(Path file) {
+            this.file = file;
+        }
+
+        long line() {
+            return locator == null ? 0 : locator.getLineNumber();
+        }
+
+        @Override
+        public void setDocumentLocator(Locator locator) {
+            this.locator = locator;
+        }
+
+        private SAXParseException fail(String problem) {
+            return new SAXParseException(problem, locator,
+                    new InputException(file, locator.getLineNumber(), locator.getColumnNumber(), problem));
+        }
+
+        private long parseId(Attributes a, String element) throws SAXParseException {
+            String v = a.getValue("id");
+            if (v == null) {
+                throw fail("<" + element + "> without id");
+            }
+            try {
+                return Long.parseLong(v);
+            } catch (NumberFormatException e) {
+                throw fail("<" + element + "> id is not a whole number: '" + v + "'");
+            }
+        }
+
+        private double parseCoordinate(Attributes a, String key, double limit) throws SAXParseException {
+            String v = a.getValue(key);
+            if (v == null) {
+                throw fail("<node> without " + key);
+            }
+            double d;
+            try {
+                d = Double.parseDouble(v);
+            } catch (NumberFormatException e) {
+                throw fail("<node> " + key + " is not a number: '" + v + "'");
+            }
+            if (!(d >= -limit && d <= limit)) {
+                throw fail("<node> " + key + " " + v + " is outside [-" + (int) limit + ", " + (int) limit + "]");
+            }
+            return d;
+        }
+
+        @Override
+        public void startElement(String uri, String localName, String qName, Attributes a) throws SAXException {
+            switch (qName) {
+                case "node" -> {
+                    long id = parseId(a, "node");
+                    double la = parseCoordinate(a, "lat", 90);
+                    double lo = parseCoordinate(a, "lon", 180);
+                    if (nodeCount == ids.length) {
+                        int n = nodeCount * 2;
+                        ids = Arrays.copyOf(ids, n);
+                        lat = Arrays.copyOf(lat, n);
+                        lon = Arrays.copyOf(lon, n);
+                    }
+                    ids[nodeCount] = id;
+                    lat[nodeCount] = la;
+                    lon[nodeCount] = lo;
+                    nodeSlot.put(id, nodeCount);
+                    nodeCount++;
+                }
+                case "way" -> {
+                    inWay = true;
+                    wayId = parseId(a, "way");
+                    refCount = 0;
+                    highway = null;
+                    name = null;
+                    onewayTag = null;
+                    junction = null;
+                    area = null;
+                    waysSeen++;
+                }
+                case "nd" -> {
+                    if (inWay) {
+                        String ref = a.getValue("ref");
+                        if (ref == null) {
+                            throw fail("<nd> without ref in way " + wayId);
+                        }
+                        if (refCount == refs.length) {
+                            refs = Arrays.copyOf(refs, refCount * 2);
+                        }
+                        try {
+                            refs[refCount++] = Long.parseLong(ref);
+                        } catch (NumberFormatException e) {
+                            throw fail("<nd> ref is not a whole number: '" + ref + "'");
+                        }
+                    }
+                }
+                case "tag" -> {
+                    if (inWay) {
+                        String k = a.getValue("k");
+                        String v = a.getValue("v");
+                        if (k != null && v != null) {
+                            switch (k) {
+                                case "highway" -> highway = v;
+                                case "name" -> name = v;
+                                case "oneway" -> onewayTag = v;
+                                case "junction" -> junction = v;
+                                case "area" -> area = v;
+                                default -> {
+                                }
+                            }
+                        }
+                    }
+                }
+                default -> {
+                }
+            }
+        }
+
+        @Override
+        public void endElement(String uri, String localName, String qName) {
+            if (inWay && "way".equals(qName)) {
+                inWay = false;
+                if (profile.keeps(highway, area)) {
+                    kept.add(new KeptWay(wayId, Arrays.copyOf(refs, refCount), highway,
+                            name == null ? "" : name, onewayOf(highway, onewayTag, junction)));
+                }
+            }
+        }
+
+        RoadNetwork build(long bytes) {
+            Multigraph<RoadNode, RoadEdge> graph = new Multigraph<>(null, null, false);
+            List<RoadNode> roadNodes = new ArrayList<>();
+            List<RoadEdge> edges = new ArrayList<>();
+            RoadNode[] bySlot = new RoadNode[nodeCount];
+            long cut = 0;
+            long empty = 0;
+            for (KeptWay w : kept) {
+                boolean wayCut = false;
+                int before = edges.size();
+                for (int i = 0; i + 1 < w.refs.length; i++) {
+                    Integer s1 = nodeSlot.get(w.refs[i]);
+                    Integer s2 = nodeSlot.get(w.refs[i + 1]);
+                    if (s1 == null || s2 == null) {
+                        wayCut = true;
+                        continue;
+                    }
+                    if (s1.intValue() == s2.intValue()) {
+                        continue; // a repeated node: the way is split there, never looped
+                    }
+                    RoadNode a = nodeOf(bySlot, s1, roadNodes, graph);
+                    RoadNode b = nodeOf(bySlot, s2, roadNodes, graph);
+                    RoadEdge e = new RoadEdge(edges.size(), w.id, i, a, b, w.highway, w.name, w.oneway);
+                    edges.add(e);
+                    graph.addEdge(a, b, e);
+                }
+                if (wayCut) {
+                    cut++;
+                }
+                if (edges.size() == before) {
+                    empty++;
+                }
+            }
+            lastReport = new OsmLoadReport(nodeCount, waysSeen, kept.size(), cut, empty, roadNodes.size(),
+                    edges.size(), bytes);
+            if (edges.isEmpty()) {
+                throw new InputException(file, 0, 0, "no road segment for profile '" + profile.cliName() + "': "
+                        + waysSeen + " ways seen, " + kept.size() + " kept by the profile, " + empty
+                        + " of those without two known nodes"
+                        + (profile == RoadProfile.CAR ? " (try --profile all)" : ""));
+            }
+            return new RoadNetwork(graph, roadNodes, edges, profile.cliName());
+        }
+
+        private RoadNode nodeOf(RoadNode[] bySlot, int slot, List<RoadNode> roadNodes,
+                                Multigraph<RoadNode, RoadEdge> graph) {
+            RoadNode n = bySlot[slot];
+            if (n == null) {
+                n = new RoadNode(roadNodes.size(), ids[slot], lat[slot], lon[slot]);
+                bySlot[slot] = n;
+                roadNodes.add(n);
+                graph.addVertex(n);
+            }
+            return n;
+        }
+    }
+
+    /**
+     * The oneway rule of spec section 2: {@code oneway=yes|true|1} forward, {@code -1|reverse}
+     * backward, {@code no|false|0} two-way; otherwise implied by {@code junction=roundabout} (or
+     * {@code circular}) and {@code highway=motorway}.
+     */
+    static Oneway onewayOf(String highway, String oneway, String junction) {
+        if (oneway != null) {
+            switch (oneway) {
+                case "yes", "true", "1" -> {
+                    return Oneway.FORWARD;
+                }
+                case "-1", "reverse" -> {
+                    return Oneway.BACKWARD;
+                }
+                case "no", "false", "0" -> {
+                    return Oneway.NO;
+                }
+                default -> {
+                }
+            }
+        }
+        if ("roundabout".equals(junction) || "circular".equals(junction) || "motorway".equals(highway)) {
+            return Oneway.FORWARD;
+        }
+        return Oneway.NO;
+    }
+}

@@ -1,0 +1,151 @@
+package io.github.stpiwc.trajectory;
+
+import io.github.stpiwc.InputException;
+import io.github.stpiwc.osm.OsmReader;
+import java.io.ByteArrayInputStream;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.List;
+import org.xml.sax.Attributes;
+import org.xml.sax.Locator;
+import org.xml.sax.SAXException;
+import org.xml.sax.SAXParseException;
+import org.xml.sax.helpers.DefaultHandler;
+
+/**
+ * Reads the track points ({@code <trkpt>}) of a GPX 1.0 or 1.1 file as a trip: {@code lat},
+ * {@code lon}, {@code <time>} (required: the STP window needs time) and {@code <speed>} (m/s,
+ * GPX 1.0's element or a 1.1 extension of that name) when present.
+ */
+final class GpxTripReader {
+
+    private final TripOptions options;
+
+    GpxTripReader(TripOptions options) {
+        this.options = options;
+    }
+
+    Trajectory read(Path file, byte[] bytes) {
+        List<GpsFix> fixes = new ArrayList<>();
+        int[] skipped = {0};
+        DefaultHandler handler = new DefaultHandler() {
+            private Locator locator;
+            private boolean inPoint;
+            private double lat;
+            private double lon;
+            private long line;
+            private String problem;
+            private Instant time;
+            private double speed;
+            private final StringBuilder text = new StringBuilder();
+
+            @Override
+            public void setDocumentLocator(Locator l) {
+                locator = l;
+            }
+
+            private String local(String qName) {
+                int colon = qName.indexOf(':');
+                return colon < 0 ? qName : qName.substring(colon + 1);
+            }
+
+            @Override
+            public void startElement(String uri, String localName, String qName, Attributes a) {
+                text.setLength(0);
+                if ("trkpt".equals(local(qName))) {
+                    inPoint = true;
+                    line = locator.getLineNumber();
+                    problem = null;
+                    time = null;
+                    speed = Double.NaN;
+                    lat = coordinate(a.getValue("lat"), "lat", 90);
+                    lon = coordinate(a.getValue("lon"), "lon", 180);
+                }
+            }
+
+            private double coordinate(String v, String key, double limit) {
+                if (v == null) {
+                    problem = problem == null ? "<trkpt> without " + key : problem;
+                    return Double.NaN;
+                }
+                try {
+                    double d = Double.parseDouble(v.trim());
+                    if (!(d >= -limit && d <= limit)) {
+                        problem = problem == null ? "<trkpt> " + key + " " + v + " is outside [-" + (int) limit
+                                + ", " + (int) limit + "]" : problem;
+                    }
+                    return d;
+                } catch (NumberFormatException e) {
+                    problem = problem == null ? "<trkpt> " + key + " '" + v + "' is not a number" : problem;
+                    return Double.NaN;
+                }
+            }
+
+            @Override
+            public void characters(char[] ch, int start, int length) {
+                if (inPoint) {
+                    text.append(ch, start, length);
+                }
+            }
+
+            @Override
+            public void endElement(String uri, String localName, String qName) throws SAXException {
+                if (!inPoint) {
+                    return;
+                }
+                switch (local(qName)) {
+                    case "time" -> {
+                        try {
+                            time = Timestamps.parse(text.toString(), options.zone());
+                        } catch (IllegalArgumentException e) {
+                            problem = problem == null ? e.getMessage() : problem;
+                        }
+                    }
+                    case "speed" -> {
+                        try {
+                            speed = Double.parseDouble(text.toString().trim());
+                        } catch (NumberFormatException e) {
+                            problem = problem == null ? "<speed> '" + text.toString().trim() + "' is not a number"
+                                    : problem;
+                        }
+                    }
+                    case "trkpt" -> {
+                        inPoint = false;
+                        if (problem == null && time == null) {
+                            problem = "<trkpt> without <time> (the STP window needs the time of every fix)";
+                        }
+                        if (problem != null) {
+                            if (!options.skipBadRows()) {
+                                throw new SAXParseException(problem, locator,
+                                        new InputException(file, line, 0, problem + " (or use --skip-bad-rows)"));
+                            }
+                            skipped[0]++;
+                        } else {
+                            fixes.add(new GpsFix(fixes.size(), time, lat, lon, speed, line));
+                        }
+                    }
+                    default -> {
+                    }
+                }
+                text.setLength(0);
+            }
+        };
+        try {
+            OsmReader.newSecureParser().parse(new ByteArrayInputStream(bytes), handler);
+        } catch (SAXParseException e) {
+            if (e.getException() instanceof InputException ie) {
+                throw ie;
+            }
+            throw new InputException(file, e.getLineNumber(), e.getColumnNumber(),
+                    "not a GPX file: " + e.getMessage(), e);
+        } catch (SAXException | IOException e) {
+            throw new InputException(file, 0, 0, "not a GPX file: " + e.getMessage(), e);
+        }
+        if (fixes.isEmpty()) {
+            throw new InputException(file, 0, 0, "no <trkpt> with a position and a time in the file");
+        }
+        return new Trajectory(file, fixes, skipped[0]);
+    }
+}

@@ -1,0 +1,85 @@
+package io.github.stpiwc.trajectory;
+
+import java.math.BigDecimal;
+import java.time.Instant;
+import java.time.LocalDateTime;
+import java.time.OffsetDateTime;
+import java.time.ZoneId;
+import java.time.format.DateTimeFormatter;
+import java.time.format.DateTimeFormatterBuilder;
+import java.time.format.DateTimeParseException;
+import java.time.temporal.ChronoField;
+import java.util.Locale;
+import java.util.Map;
+import java.util.regex.Pattern;
+
+/**
+ * The timestamp forms a trip may use: the MATLAB Mobile export's {@code dd-MMM-yyyy HH:mm:ss.SSS}
+ * with Italian (or English) month abbreviations, ISO-8601 with or without an offset, and epoch
+ * seconds (fractional allowed). A timestamp without an offset is taken in the given zone.
+ */
+public final class Timestamps {
+
+    private static final Pattern EPOCH = Pattern.compile("[+-]?\\d+(\\.\\d+)?");
+    private static final Pattern MATLAB = Pattern.compile("\\d{1,2}-\\p{L}{3}-\\d{4} .*");
+
+    /** Italian month abbreviations as MATLAB writes them with DateLocale it_IT. */
+    private static final Map<Long, String> ITALIAN_MONTHS = Map.ofEntries(
+            Map.entry(1L, "gen"), Map.entry(2L, "feb"), Map.entry(3L, "mar"), Map.entry(4L, "apr"),
+            Map.entry(5L, "mag"), Map.entry(6L, "giu"), Map.entry(7L, "lug"), Map.entry(8L, "ago"),
+            Map.entry(9L, "set"), Map.entry(10L, "ott"), Map.entry(11L, "nov"), Map.entry(12L, "dic"));
+
+    private static final DateTimeFormatter MATLAB_IT = matlab(true);
+    private static final DateTimeFormatter MATLAB_EN = matlab(false);
+
+    private Timestamps() {
+    }
+
+    private static DateTimeFormatter matlab(boolean italian) {
+        DateTimeFormatterBuilder b = new DateTimeFormatterBuilder().parseCaseInsensitive()
+                .appendValue(ChronoField.DAY_OF_MONTH, 1, 2, java.time.format.SignStyle.NOT_NEGATIVE)
+                .appendLiteral('-');
+        if (italian) {
+            b.appendText(ChronoField.MONTH_OF_YEAR, ITALIAN_MONTHS);
+        } else {
+            b.appendPattern("MMM");
+        }
+        return b.appendLiteral('-').appendPattern("yyyy HH:mm:ss")
+                .optionalStart().appendFraction(ChronoField.NANO_OF_SECOND, 1, 9, true).optionalEnd()
+                .toFormatter(Locale.ENGLISH);
+    }
+
+    /**
+     * The instant a timestamp names.
+     *
+     * @throws IllegalArgumentException naming the forms accepted when it is none of them
+     */
+    public static Instant parse(String text, ZoneId zone) {
+        String s = text.trim();
+        try {
+            if (EPOCH.matcher(s).matches()) {
+                BigDecimal seconds = new BigDecimal(s);
+                long whole = seconds.setScale(0, java.math.RoundingMode.FLOOR).longValueExact();
+                int nanos = seconds.subtract(BigDecimal.valueOf(whole)).movePointRight(9).intValue();
+                return Instant.ofEpochSecond(whole, nanos);
+            }
+            if (MATLAB.matcher(s).matches()) {
+                try {
+                    return LocalDateTime.parse(s, MATLAB_IT).atZone(zone).toInstant();
+                } catch (DateTimeParseException e) {
+                    return LocalDateTime.parse(s, MATLAB_EN).atZone(zone).toInstant();
+                }
+            }
+            String iso = s.indexOf('T') < 0 && s.length() > 10 && s.charAt(10) == ' '
+                    ? s.substring(0, 10) + 'T' + s.substring(11) : s;
+            try {
+                return OffsetDateTime.parse(iso).toInstant();
+            } catch (DateTimeParseException e) {
+                return LocalDateTime.parse(iso).atZone(zone).toInstant();
+            }
+        } catch (DateTimeParseException | ArithmeticException | NumberFormatException e) {
+            throw new IllegalArgumentException("unreadable timestamp '" + text + "' (expected ISO-8601 such as "
+                    + "2015-01-01T00:00:01Z, epoch seconds, or MATLAB's 01-gen-2015 00:00:01.000)");
+        }
+    }
+}
