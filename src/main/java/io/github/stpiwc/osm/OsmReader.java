@@ -2,9 +2,8 @@ package io.github.stpiwc.osm;
 
 import io.github.stpiwc.InputException;
 import io.github.stpiwc.network.Oneway;
-import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
-import io.github.stpiwc.network.RoadNode;
+import io.github.stpiwc.network.RoadNetworkBuilder;
 import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -13,15 +12,12 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.zip.GZIPInputStream;
 import javax.xml.XMLConstants;
 import javax.xml.parsers.ParserConfigurationException;
 import javax.xml.parsers.SAXParser;
 import javax.xml.parsers.SAXParserFactory;
-import org.jgrapht.graph.Multigraph;
 import org.xml.sax.Attributes;
 import org.xml.sax.Locator;
 import org.xml.sax.SAXException;
@@ -135,11 +131,8 @@ public final class OsmReader {
         private final Path file;
         private Locator locator;
 
-        private final Map<Long, Integer> nodeSlot = new HashMap<>();
-        private double[] lat = new double[1024];
-        private double[] lon = new double[1024];
-        private long[] ids = new long[1024];
-        private int nodeCount;
+        private final RoadNetworkBuilder builder = new RoadNetworkBuilder();
+        private long nodeCount;
 
         private final List<KeptWay> kept = new ArrayList<>();
         private long waysSeen;
@@ -208,16 +201,7 @@ public final class OsmReader {
                     long id = parseId(a, "node");
                     double la = parseCoordinate(a, "lat", 90);
                     double lo = parseCoordinate(a, "lon", 180);
-                    if (nodeCount == ids.length) {
-                        int n = nodeCount * 2;
-                        ids = Arrays.copyOf(ids, n);
-                        lat = Arrays.copyOf(lat, n);
-                        lon = Arrays.copyOf(lon, n);
-                    }
-                    ids[nodeCount] = id;
-                    lat[nodeCount] = la;
-                    lon[nodeCount] = lo;
-                    nodeSlot.put(id, nodeCount);
+                    builder.node(id, la, lo);
                     nodeCount++;
                 }
                 case "way" -> {
@@ -281,59 +265,19 @@ public final class OsmReader {
         }
 
         RoadNetwork build(long bytes) {
-            Multigraph<RoadNode, RoadEdge> graph = new Multigraph<>(null, null, false);
-            List<RoadNode> roadNodes = new ArrayList<>();
-            List<RoadEdge> edges = new ArrayList<>();
-            RoadNode[] bySlot = new RoadNode[nodeCount];
-            long cut = 0;
-            long empty = 0;
             for (KeptWay w : kept) {
-                boolean wayCut = false;
-                int before = edges.size();
-                for (int i = 0; i + 1 < w.refs.length; i++) {
-                    Integer s1 = nodeSlot.get(w.refs[i]);
-                    Integer s2 = nodeSlot.get(w.refs[i + 1]);
-                    if (s1 == null || s2 == null) {
-                        wayCut = true;
-                        continue;
-                    }
-                    if (s1.intValue() == s2.intValue()) {
-                        continue; // a repeated node: the way is split there, never looped
-                    }
-                    RoadNode a = nodeOf(bySlot, s1, roadNodes, graph);
-                    RoadNode b = nodeOf(bySlot, s2, roadNodes, graph);
-                    RoadEdge e = new RoadEdge(edges.size(), w.id, i, a, b, w.highway, w.name, w.oneway);
-                    edges.add(e);
-                    graph.addEdge(a, b, e);
-                }
-                if (wayCut) {
-                    cut++;
-                }
-                if (edges.size() == before) {
-                    empty++;
-                }
+                builder.way(w.id, w.highway, w.name, w.oneway, w.refs);
             }
-            lastReport = new OsmLoadReport(nodeCount, waysSeen, kept.size(), cut, empty, roadNodes.size(),
-                    edges.size(), bytes);
-            if (edges.isEmpty()) {
+            long empty = builder.waysWithoutSegment();
+            lastReport = new OsmLoadReport(nodeCount, waysSeen, kept.size(), builder.waysCut(), empty,
+                    builder.nodeCount(), builder.segmentCount(), bytes);
+            if (builder.segmentCount() == 0) {
                 throw new InputException(file, 0, 0, "no road segment for profile '" + profile.cliName() + "': "
                         + waysSeen + " ways seen, " + kept.size() + " kept by the profile, " + empty
                         + " of those without two known nodes"
                         + (profile == RoadProfile.CAR ? " (try --profile all)" : ""));
             }
-            return new RoadNetwork(graph, roadNodes, edges, profile.cliName());
-        }
-
-        private RoadNode nodeOf(RoadNode[] bySlot, int slot, List<RoadNode> roadNodes,
-                                Multigraph<RoadNode, RoadEdge> graph) {
-            RoadNode n = bySlot[slot];
-            if (n == null) {
-                n = new RoadNode(roadNodes.size(), ids[slot], lat[slot], lon[slot]);
-                bySlot[slot] = n;
-                roadNodes.add(n);
-                graph.addVertex(n);
-            }
-            return n;
+            return builder.build(profile.cliName());
         }
     }
 

@@ -1,0 +1,103 @@
+package io.github.stpiwc.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.File;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.regex.Pattern;
+import java.util.stream.Stream;
+import javax.xml.XMLConstants;
+import javax.xml.transform.stream.StreamSource;
+import javax.xml.validation.Schema;
+import javax.xml.validation.SchemaFactory;
+import javax.xml.validation.Validator;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code match} run in-process on a recorded trip: its files, their names and their schema. */
+class MatchCommandTest {
+
+    private static final Pattern THESIS_NAME =
+            Pattern.compile("\\d{4}_\\d{2}_\\d{2}_\\d{2}_\\d{2}_\\d{2}_(S0|GV|AV|iwc)_candidates_number_\\d+\\.gpx");
+
+    @TempDir
+    static Path out;
+    static String stdout;
+    static int exit;
+
+    @BeforeAll
+    static void runOnTrack26() {
+        StringWriter o = new StringWriter();
+        StringWriter e = new StringWriter();
+        exit = Main.run(new String[] {"match", "--osm", "data/kubicka/00000026/map.osm",
+            "--trip", "data/kubicka/00000026/track.csv", "--out", out.toString()},
+                new PrintWriter(o), new PrintWriter(e));
+        stdout = o.toString();
+        assertEquals("", e.toString());
+    }
+
+    private static List<Path> gpxFiles() throws Exception {
+        try (Stream<Path> s = Files.list(out)) {
+            return s.filter(p -> p.toString().endsWith(".gpx")).sorted().toList();
+        }
+    }
+
+    @Test
+    void printsOneSummaryLinePerVariant() {
+        assertEquals(ExitCodes.OK, exit);
+        for (String v : new String[] {"S0:", "GV:", "AV:", "iwc:"}) {
+            assertTrue(stdout.lines().anyMatch(l -> l.startsWith(v) && l.contains("359 points")), stdout);
+        }
+    }
+
+    @Test
+    void writesOneThesisNamedGpxPerMatchedPointAndVariant() throws Exception {
+        List<Path> files = gpxFiles();
+        List<String> rows = Files.readAllLines(out.resolve("matches.csv"));
+        long matchedRows = rows.stream().skip(1).filter(r -> r.split(",", -1)[6].length() > 0).count();
+        assertEquals(1 + 4 * 359, rows.size());
+        assertEquals(matchedRows, files.size());
+        for (Path f : files) {
+            assertTrue(THESIS_NAME.matcher(f.getFileName().toString()).matches(), f.toString());
+        }
+    }
+
+    @Test
+    void everyGpxValidatesAgainstTheGpx11Schema() throws Exception {
+        SchemaFactory sf = SchemaFactory.newInstance(XMLConstants.W3C_XML_SCHEMA_NS_URI);
+        sf.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
+        sf.setProperty(XMLConstants.ACCESS_EXTERNAL_SCHEMA, "");
+        Schema schema = sf.newSchema(new File("src/test/resources/schema/gpx-1.1.xsd"));
+        Validator v = schema.newValidator();
+        List<Path> files = gpxFiles();
+        assertTrue(files.size() > 1000);
+        for (Path f : files) {
+            v.validate(new StreamSource(f.toFile()));
+            String text = Files.readString(f);
+            assertTrue(!text.matches("(?s).*\\d[eE]-\\d.*"), "no E notation in " + f);
+        }
+    }
+
+    @Test
+    void gpxHoldsSourceTargetAndTrajectoryPoint() throws Exception {
+        String text = Files.readString(gpxFiles().get(0));
+        assertTrue(text.contains("<name>1</name>"));
+        assertTrue(text.contains("<name>2</name>"));
+        assertTrue(text.contains("<name>3</name>"));
+        assertTrue(text.contains("<wpt "));
+        assertEquals(2, text.split("<trkpt ", -1).length - 1);
+    }
+
+    @Test
+    void leavesNoStagingFolderBehind() throws Exception {
+        try (Stream<Path> s = Files.list(out)) {
+            assertTrue(s.noneMatch(p -> p.getFileName().toString().startsWith(".")));
+        }
+    }
+}

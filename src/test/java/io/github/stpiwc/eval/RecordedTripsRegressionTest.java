@@ -1,0 +1,54 @@
+package io.github.stpiwc.eval;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.MatchOptions;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.OsmReader;
+import io.github.stpiwc.osm.RoadProfile;
+import io.github.stpiwc.trajectory.Trajectory;
+import io.github.stpiwc.trajectory.TripOptions;
+import io.github.stpiwc.trajectory.TripReader;
+import java.nio.file.Path;
+import java.util.EnumSet;
+import java.util.Map;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+/**
+ * Floors on the share of judged points on the true route (spec section 11), per recorded trip and
+ * variant, set a little under what the variants measured when this test was written (the measured
+ * value is in the comment of each row), so that a regression fails the build.
+ */
+class RecordedTripsRegressionTest {
+
+    @ParameterizedTest(name = "track {0}")
+    @CsvSource({
+        // track, judged, S0, GV, AV, iwc floors [%]        measured: S0 / GV / AV / iwc
+        "00000006, 1448, 98.4, 98.6, 98.7, 98.9", //                 98.69 / 98.90 / 99.03 / 99.17
+        "00000026,  359, 95.2, 96.6, 97.2, 97.4", //                 95.54 / 96.94 / 97.49 / 97.77
+        "00000051,  982, 97.5, 98.2, 99.0, 98.7", //                 97.86 / 98.57 / 99.29 / 99.08
+        "00000072,  967, 75.1, 74.8, 80.8, 74.2", //                 75.49 / 75.18 / 81.18 / 74.56
+        "00000085, 1084, 96.0, 96.1, 95.5, 95.1", //                 96.31 / 96.40 / 95.85 / 95.48
+    })
+    void variantsKeepTheirShareOnTheTrueRoute(String track, int judged, double s0, double gv, double av, double iwc) {
+        Path dir = Path.of("data/kubicka", track);
+        RoadNetwork network = new OsmReader(RoadProfile.CAR).read(dir.resolve("map.osm"));
+        Trajectory trip = new TripReader(TripOptions.defaults()).read(dir.resolve("track.csv"));
+        TrackReport r = new Evaluator(MatchOptions.defaults()).evaluate(track, network, trip,
+                GroundTruth.read(dir.resolve("ground_truth_route.csv")), EnumSet.allOf(Variant.class), true);
+        Map<String, VariantScore> s = r.scores();
+        assertEquals(judged, s.get("iwc").judged());
+        assertAtLeast(s0, s.get("S0"), "S0");
+        assertAtLeast(gv, s.get("GV"), "GV");
+        assertAtLeast(av, s.get("AV"), "AV");
+        assertAtLeast(iwc, s.get("iwc"), "iwc");
+    }
+
+    private static void assertAtLeast(double floorPct, VariantScore s, String variant) {
+        assertTrue(s.goodnessPct() >= floorPct,
+                () -> variant + " scored " + s.goodnessPct() + " % on the true route, floor " + floorPct + " %");
+    }
+}

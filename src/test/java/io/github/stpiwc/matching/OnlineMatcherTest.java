@@ -1,0 +1,94 @@
+package io.github.stpiwc.matching;
+
+import static io.github.stpiwc.Plane.fix;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.stpiwc.Plane;
+import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.network.Oneway;
+import io.github.stpiwc.network.RoadNetwork;
+import java.util.EnumSet;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The loop of thesis Algorithm 1 as a state and a step. */
+class OnlineMatcherTest {
+
+    /** A cross: an east-west road and a north-south road meeting at the origin. */
+    private static RoadNetwork cross() {
+        return new Plane().node(1, -200, 0).node(2, 200, 0).node(3, 0, -200).node(4, 0, 200)
+                .way(1, Oneway.NO, 1, 2).way(2, Oneway.NO, 3, 4).network();
+    }
+
+    private static OnlineMatcher matcher(RoadNetwork n) {
+        return new OnlineMatcher(n, MatchOptions.defaults(), EnumSet.allOf(Variant.class));
+    }
+
+    @Test
+    void firstTwoFixesGetNoMatchAndTheThirdOnePerVariant() {
+        OnlineMatcher m = matcher(cross());
+        assertTrue(m.update(fix(0, 0, -100, 1, 10)).isEmpty());
+        assertTrue(m.update(fix(1, 1, -90, 1, 10)).isEmpty());
+        List<MatchedPoint> third = m.update(fix(2, 2, -80, 1, 10));
+        assertEquals(4, third.size());
+        for (MatchedPoint p : third) {
+            assertEquals(0, p.windowCounter());
+            assertEquals(1, p.segment().wayId());
+        }
+    }
+
+    @Test
+    void singleCandidateIsTheMatchWithWeightOne() {
+        OnlineMatcher m = matcher(cross());
+        m.update(fix(0, 0, -100, 1, 10));
+        m.update(fix(1, 1, -90, 1, 10));
+        for (MatchedPoint p : m.update(fix(2, 2, -80, 1, 10))) {
+            assertEquals(1, p.candidates());
+            assertEquals(1.0, p.score(), 0);
+            assertTrue(Double.isNaN(p.distanceWeight()));
+        }
+    }
+
+    @Test
+    void pairNotInTimeOrderIsSkippedAndTheRunGoesOn() {
+        OnlineMatcher m = matcher(cross());
+        m.update(fix(0, 5, -100, 1, 10));
+        m.update(fix(1, 5, -90, 1, 10)); // same instant as the previous fix
+        assertEquals(MatchStatus.TIME_NOT_INCREASING, m.update(fix(2, 6, -80, 1, 10)).get(0).status());
+        assertTrue(m.update(fix(3, 7, -70, 1, 10)).get(0).isMatched());
+    }
+
+    @Test
+    void pointFarFromEveryRoadIsUnmatchedAndTheRunGoesOn() {
+        OnlineMatcher m = matcher(cross());
+        m.update(fix(0, 0, 5000, 5000, 1));
+        m.update(fix(1, 1, 5001, 5000, 1));
+        assertEquals(MatchStatus.NO_CANDIDATE, m.update(fix(2, 2, 5002, 5000, 1)).get(0).status());
+    }
+
+    @Test
+    void headingFallsBackToTheLastPairThatMoved() {
+        // driving north, then standing still: the heading stays north, so the north-south road wins
+        OnlineMatcher m = new OnlineMatcher(cross(), MatchOptions.defaults(), List.of(Variant.S0));
+        m.update(fix(0, 0, 3, -30, 10));
+        m.update(fix(1, 1, 3, -20, 10));
+        m.update(fix(2, 2, 3, -10, 10));
+        m.update(fix(3, 3, 2.5, -2.5, 1));
+        MatchedPoint still = m.update(fix(4, 4, 2.6, -2.4, 0.1)).get(0);
+        assertFalse(Double.isNaN(still.aRad()));
+        assertEquals(2, still.segment().wayId());
+    }
+
+    @Test
+    void headingIsUndefinedForAParkedCarFromTheStart() {
+        OnlineMatcher m = matcher(cross());
+        m.update(fix(0, 0, 1, 1, 0));
+        m.update(fix(1, 1, 1, 1, 0));
+        for (MatchedPoint p : m.update(fix(2, 2, 1, 1, 0))) {
+            assertTrue(p.isMatched());
+            assertTrue(Double.isNaN(p.aRad()));
+        }
+    }
+}
