@@ -9,7 +9,7 @@ import picocli.CommandLine.Command;
 /** The {@code stp-iwc} command line: a thin layer over the library, one subcommand per job. */
 @Command(name = "stp-iwc", mixinStandardHelpOptions = true, version = "stp-iwc 0.1.0",
         description = "Real-time map matching of GPS trips onto OpenStreetMap roads with STP-IWC.",
-        subcommands = {MatchCommand.class, EvaluateCommand.class, CommandLine.HelpCommand.class},
+        subcommands = {MatchCommand.class, EvaluateCommand.class, BenchCommand.class, CommandLine.HelpCommand.class},
         footer = {"", "Exit codes: 0 done, 1 internal error, 2 bad command line, 3 bad input file, "
                 + "4 output not writable, 5 trip too short to match."})
 public final class Main implements Runnable {
@@ -19,7 +19,7 @@ public final class Main implements Runnable {
 
     @Override
     public void run() {
-        throw new CommandLine.ParameterException(spec.commandLine(), "choose a command: match, evaluate");
+        throw new CommandLine.ParameterException(spec.commandLine(), "choose a command: match, evaluate, bench");
     }
 
     public static void main(String[] args) {

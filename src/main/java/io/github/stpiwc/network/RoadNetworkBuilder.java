@@ -13,7 +13,8 @@ import org.jgrapht.graph.Multigraph;
  */
 public final class RoadNetworkBuilder {
 
-    private final Map<Long, double[]> coordinates = new HashMap<>();
+    private final NodeCoordinates coordinates = new NodeCoordinates();
+    private final Map<String, String> highways = new HashMap<>();
     private final Multigraph<RoadNode, RoadEdge> graph = new Multigraph<>(null, null, false);
     private final Map<Long, RoadNode> vertices = new HashMap<>();
     private final List<RoadNode> nodes = new ArrayList<>();
@@ -23,7 +24,7 @@ public final class RoadNetworkBuilder {
 
     /** Declares a node that ways may reference. */
     public RoadNetworkBuilder node(long osmId, double latDeg, double lonDeg) {
-        coordinates.put(osmId, new double[] {latDeg, lonDeg});
+        coordinates.add(osmId, latDeg, lonDeg);
         return this;
     }
 
@@ -39,10 +40,13 @@ public final class RoadNetworkBuilder {
     public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long... refs) {
         boolean cut = false;
         int before = edges.size();
+        String sharedHighway = highways.computeIfAbsent(highway, h -> h);
+        int next = refs.length == 0 ? -1 : coordinates.slotOf(refs[0]);
         for (int i = 0; i + 1 < refs.length; i++) {
-            double[] a = coordinates.get(refs[i]);
-            double[] b = coordinates.get(refs[i + 1]);
-            if (a == null || b == null) {
+            int a = next;
+            int b = coordinates.slotOf(refs[i + 1]);
+            next = b;
+            if (a < 0 || b < 0) {
                 cut = true;
                 continue;
             }
@@ -51,7 +55,7 @@ public final class RoadNetworkBuilder {
             }
             RoadNode na = vertex(refs[i], a);
             RoadNode nb = vertex(refs[i + 1], b);
-            RoadEdge e = new RoadEdge(edges.size(), wayId, i, na, nb, highway, name, oneway);
+            RoadEdge e = new RoadEdge(edges.size(), wayId, i, na, nb, sharedHighway, name, oneway);
             edges.add(e);
             graph.addEdge(na, nb, e);
         }
@@ -64,10 +68,10 @@ public final class RoadNetworkBuilder {
         return this;
     }
 
-    private RoadNode vertex(long osmId, double[] latLon) {
+    private RoadNode vertex(long osmId, int slot) {
         RoadNode n = vertices.get(osmId);
         if (n == null) {
-            n = new RoadNode(nodes.size(), osmId, latLon[0], latLon[1]);
+            n = new RoadNode(nodes.size(), osmId, coordinates.lat(slot), coordinates.lon(slot));
             vertices.put(osmId, n);
             nodes.add(n);
             graph.addVertex(n);

@@ -1,0 +1,177 @@
+package io.github.stpiwc.bench;
+
+import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.MatchOptions;
+import io.github.stpiwc.matching.OnlineMatcher;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.OsmReader;
+import io.github.stpiwc.osm.RoadProfile;
+import io.github.stpiwc.stp.StpParameters;
+import io.github.stpiwc.trajectory.GpsFix;
+import io.github.stpiwc.trajectory.Trajectory;
+import java.io.BufferedInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.zip.GZIPInputStream;
+import org.xml.sax.SAXException;
+import org.xml.sax.helpers.DefaultHandler;
+
+/**
+ * Measures loading and matching speed: the OSM load against a bare SAX pass over the same file,
+ * the heap the loaded network holds, and per variant the matching throughput and per-point latency
+ * after warm-up, with the spatial index and with the thesis's full scan of the graph. Single-threaded:
+ * every figure is for one core.
+ */
+public final class MatchBenchmark {
+
+    /**
+     * How much to measure.
+     *
+     * @param loadRuns        times the map is loaded (the best run is reported)
+     * @param warmupPasses    passes over the trip before measuring, per variant
+     * @param measuredPasses  measured passes over the trip, per variant
+     * @param fullScanPoints  points matched with the full scan, per variant (it is slow)
+     */
+    public record Settings(int loadRuns, int warmupPasses, int measuredPasses, int fullScanPoints) {
+        public static Settings defaults() {
+            return new Settings(3, 5, 10, 300);
+        }
+    }
+
+    /**
+     * The figures of one variant.
+     *
+     * @param pointsPerS         matched points per second with the index
+     * @param p50Us              median latency of one point with the index [µs]
+     * @param p99Us              99th-percentile latency of one point with the index [µs]
+     * @param fullScanPointsPerS matched points per second with the full scan
+     */
+    public record VariantFigures(double pointsPerS, double p50Us, double p99Us, double fullScanPointsPerS) {
+    }
+
+    /**
+     * All figures.
+     *
+     * @param mapBytes       size of the map file [bytes]
+     * @param loadS          best time to load the map into a network [s]
+     * @param saxOnlyS       best time of a SAX pass over the same file that builds nothing [s]
+     * @param heapAfterLoadMb heap in use after loading, after a full GC, the network still held [MB]
+     * @param segments       segments of the network
+     * @param points         points of the trip
+     * @param variants       per variant
+     */
+    public record Figures(long mapBytes, double loadS, double saxOnlyS, double heapAfterLoadMb, int segments,
+                          int points, Map<Variant, VariantFigures> variants) {
+
+        /** Load throughput [MB/s, 10^6 bytes]. */
+        public double loadMbPerS() {
+            return mapBytes / 1e6 / loadS;
+        }
+    }
+
+    private MatchBenchmark() {
+    }
+
+    /** Runs the benchmark of a map and a trip. */
+    public static Figures run(Path osm, RoadProfile profile, Trajectory trip, MatchOptions options,
+                              List<Variant> variants, Settings settings) throws IOException {
+        long bytes = Files.size(osm);
+        double sax = Double.POSITIVE_INFINITY;
+        double load = Double.POSITIVE_INFINITY;
+        RoadNetwork network = null;
+        for (int i = 0; i < settings.loadRuns(); i++) {
+            sax = Math.min(sax, saxOnlySeconds(osm));
+            network = null;
+            gc();
+            long t0 = System.nanoTime();
+            network = new OsmReader(profile).read(osm);
+            load = Math.min(load, (System.nanoTime() - t0) / 1e9);
+        }
+        gc();
+        Runtime rt = Runtime.getRuntime();
+        double heapMb = (rt.totalMemory() - rt.freeMemory()) / 1e6;
+        Map<Variant, VariantFigures> out = new LinkedHashMap<>();
+        MatchOptions scan = new MatchOptions(withoutIndex(options.stp()), options.iwc());
+        for (Variant v : variants) {
+            out.put(v, measure(network, trip, options, scan, v, settings));
+        }
+        return new Figures(bytes, load, sax, heapMb, network.edges().size(), trip.size(), out);
+    }
+
+    private static StpParameters withoutIndex(StpParameters p) {
+        return new StpParameters(p.minDistanceM(), p.minAxisM(), p.maxAxisM(), p.growIfEmpty(), p.rule(), false);
+    }
+
+    private static VariantFigures measure(RoadNetwork network, Trajectory trip, MatchOptions indexed,
+                                          MatchOptions scan, Variant v, Settings s) {
+        List<GpsFix> fixes = trip.fixes();
+        int perPass = Math.max(0, fixes.size() - 2);
+        long[] latencies = new long[perPass * s.measuredPasses()];
+        int n = 0;
+        long total = 0;
+        for (int pass = 0; pass < s.warmupPasses() + s.measuredPasses(); pass++) {
+            OnlineMatcher m = new OnlineMatcher(network, indexed, List.of(v));
+            boolean measured = pass >= s.warmupPasses();
+            long passStart = System.nanoTime();
+            for (int i = 0; i < fixes.size(); i++) {
+                long t0 = System.nanoTime();
+                m.update(fixes.get(i));
+                long dt = System.nanoTime() - t0;
+                if (measured && i >= 2) {
+                    latencies[n++] = dt;
+                }
+            }
+            if (measured) {
+                total += System.nanoTime() - passStart;
+            }
+        }
+        Arrays.sort(latencies, 0, n);
+        double pointsPerS = n / (total / 1e9);
+        // the full scan: a prefix of the trip, after a short warm-up on its first points
+        int scanPoints = Math.min(s.fullScanPoints(), fixes.size());
+        OnlineMatcher warm = new OnlineMatcher(network, scan, List.of(v));
+        for (int i = 0; i < Math.min(20, scanPoints); i++) {
+            warm.update(fixes.get(i));
+        }
+        OnlineMatcher m = new OnlineMatcher(network, scan, List.of(v));
+        long t0 = System.nanoTime();
+        for (int i = 0; i < scanPoints; i++) {
+            m.update(fixes.get(i));
+        }
+        double scanPerS = Math.max(0, scanPoints - 2) / ((System.nanoTime() - t0) / 1e9);
+        return new VariantFigures(pointsPerS, percentile(latencies, n, 0.50) / 1e3,
+                percentile(latencies, n, 0.99) / 1e3, scanPerS);
+    }
+
+    private static double percentile(long[] sorted, int n, double q) {
+        if (n == 0) {
+            return Double.NaN;
+        }
+        return sorted[Math.max(0, Math.min(n - 1, (int) Math.ceil(q * n) - 1))];
+    }
+
+    /** A SAX pass over the file, with the reader's parser settings, that builds nothing [s]. */
+    static double saxOnlySeconds(Path osm) throws IOException {
+        long t0 = System.nanoTime();
+        try (InputStream raw = new BufferedInputStream(Files.newInputStream(osm), 1 << 16)) {
+            InputStream in = osm.getFileName().toString().endsWith(".gz")
+                    ? new BufferedInputStream(new GZIPInputStream(raw, 1 << 16), 1 << 16) : raw;
+            OsmReader.newSecureParser().parse(in, new DefaultHandler());
+        } catch (SAXException e) {
+            throw new IOException(osm + ": " + e.getMessage(), e);
+        }
+        return (System.nanoTime() - t0) / 1e9;
+    }
+
+    private static void gc() {
+        for (int i = 0; i < 3; i++) {
+            System.gc();
+        }
+    }
+}

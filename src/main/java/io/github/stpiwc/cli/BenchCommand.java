@@ -1,0 +1,119 @@
+package io.github.stpiwc.cli;
+
+import com.fasterxml.jackson.core.JsonEncoding;
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.core.JsonGenerator;
+import io.github.stpiwc.bench.MatchBenchmark;
+import io.github.stpiwc.gpx.AtomicFile;
+import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.trajectory.Trajectory;
+import io.github.stpiwc.trajectory.TripReader;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code bench}: load and matching speed on a map and a trip. */
+@Command(name = "bench", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Measure loading (against a bare SAX pass over the same file) and, per variant, matching "
+                + "throughput and per-point latency after warm-up, with the spatial index and with the thesis's "
+                + "full scan. Single-threaded: figures are for one core."})
+final class BenchCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--osm", required = true, paramLabel = "FILE", description = "OSM XML road map.")
+    Path osm;
+
+    @Option(names = "--trip", required = true, paramLabel = "FILE", description = "The trip (CSV or GPX).")
+    Path trip;
+
+    @Option(names = "--json", paramLabel = "FILE", description = "Also write the figures as JSON.")
+    Path json;
+
+    @Option(names = "--load-runs", paramLabel = "N", defaultValue = "3",
+            description = "Times the map is loaded; the best is reported (default: ${DEFAULT-VALUE}).")
+    int loadRuns;
+
+    @Option(names = "--warmup", paramLabel = "N", defaultValue = "5",
+            description = "Unmeasured passes over the trip per variant (default: ${DEFAULT-VALUE}).")
+    int warmup;
+
+    @Option(names = "--passes", paramLabel = "N", defaultValue = "10",
+            description = "Measured passes over the trip per variant (default: ${DEFAULT-VALUE}).")
+    int passes;
+
+    @Option(names = "--full-scan-points", paramLabel = "N", defaultValue = "300",
+            description = "Points matched with the full scan per variant (default: ${DEFAULT-VALUE}).")
+    int fullScanPoints;
+
+    @Mixin
+    MatchingOptions matching;
+
+    @Override
+    public Integer call() throws IOException {
+        if (loadRuns < 1 || warmup < 0 || passes < 1 || fullScanPoints < 3) {
+            throw new IllegalArgumentException("--load-runs and --passes must be >= 1, --warmup >= 0, "
+                    + "--full-scan-points >= 3");
+        }
+        Trajectory t = new TripReader(matching.tripOptions()).read(trip);
+        MatchCommand.requireMatchable(t);
+        if (!Files.isRegularFile(osm)) {
+            throw new io.github.stpiwc.InputException(osm, 0, 0, "no such file");
+        }
+        MatchBenchmark.Figures f = MatchBenchmark.run(osm, matching.roadProfile(), t, matching.matchOptions(),
+                new ArrayList<>(matching.variantSet()),
+                new MatchBenchmark.Settings(loadRuns, warmup, passes, fullScanPoints));
+        PrintWriter out = spec.commandLine().getOut();
+        out.printf(Locale.ROOT, "map %s: %.1f MB, %d segments; trip %s: %d points%n", osm, f.mapBytes() / 1e6,
+                f.segments(), trip, f.points());
+        out.printf(Locale.ROOT, "load: %.3f s, %.1f MB/s; bare SAX pass %.3f s (load / SAX = %.2f); heap after load "
+                + "%.1f MB%n", f.loadS(), f.loadMbPerS(), f.saxOnlyS(), f.loadS() / f.saxOnlyS(), f.heapAfterLoadMb());
+        out.println("| variant | points/s | p50 us | p99 us | full-scan points/s | index / full scan |");
+        out.println("|---|---|---|---|---|---|");
+        for (Map.Entry<Variant, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {
+            MatchBenchmark.VariantFigures v = e.getValue();
+            out.printf(Locale.ROOT, "| %s | %.0f | %.2f | %.2f | %.0f | %.0fx |%n", e.getKey().code(), v.pointsPerS(),
+                    v.p50Us(), v.p99Us(), v.fullScanPointsPerS(), v.pointsPerS() / v.fullScanPointsPerS());
+        }
+        if (json != null) {
+            AtomicFile.write(json, p -> writeJson(p, f));
+        }
+        return ExitCodes.OK;
+    }
+
+    private static void writeJson(Path file, MatchBenchmark.Figures f) throws IOException {
+        try (JsonGenerator g = new JsonFactory().createGenerator(Files.newOutputStream(file), JsonEncoding.UTF8)) {
+            g.useDefaultPrettyPrinter();
+            g.writeStartObject();
+            g.writeNumberField("map_bytes", f.mapBytes());
+            g.writeNumberField("segments", f.segments());
+            g.writeNumberField("points", f.points());
+            g.writeNumberField("load_s", f.loadS());
+            g.writeNumberField("load_mb_per_s", f.loadMbPerS());
+            g.writeNumberField("sax_only_s", f.saxOnlyS());
+            g.writeNumberField("heap_after_load_mb", f.heapAfterLoadMb());
+            g.writeObjectFieldStart("variants");
+            for (Map.Entry<Variant, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {
+                g.writeObjectFieldStart(e.getKey().code());
+                g.writeNumberField("points_per_s", e.getValue().pointsPerS());
+                g.writeNumberField("p50_us", e.getValue().p50Us());
+                g.writeNumberField("p99_us", e.getValue().p99Us());
+                g.writeNumberField("fullscan_points_per_s", e.getValue().fullScanPointsPerS());
+                g.writeEndObject();
+            }
+            g.writeEndObject();
+            g.writeEndObject();
+        }
+    }
+}
