@@ -7,6 +7,7 @@ import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
 import io.github.stpiwc.stp.StpParameters;
+import io.github.stpiwc.tp.TopologyMatcher;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
 import java.io.BufferedInputStream;
@@ -97,7 +98,7 @@ public final class MatchBenchmark {
         Runtime rt = Runtime.getRuntime();
         double heapMb = (rt.totalMemory() - rt.freeMemory()) / 1e6;
         Map<Variant, VariantFigures> out = new LinkedHashMap<>();
-        MatchOptions scan = new MatchOptions(withoutIndex(options.stp()), options.iwc());
+        MatchOptions scan = options.withStp(withoutIndex(options.stp()));
         for (Variant v : variants) {
             out.put(v, measure(network, trip, options, scan, v, settings));
         }
@@ -116,7 +117,7 @@ public final class MatchBenchmark {
         int n = 0;
         long total = 0;
         for (int pass = 0; pass < s.warmupPasses() + s.measuredPasses(); pass++) {
-            OnlineMatcher m = new OnlineMatcher(network, indexed, List.of(v));
+            Stepper m = stepper(network, indexed, v);
             boolean measured = pass >= s.warmupPasses();
             long passStart = System.nanoTime();
             for (int i = 0; i < fixes.size(); i++) {
@@ -135,11 +136,11 @@ public final class MatchBenchmark {
         double pointsPerS = n / (total / 1e9);
         // the full scan: a prefix of the trip, after a short warm-up on its first points
         int scanPoints = Math.min(s.fullScanPoints(), fixes.size());
-        OnlineMatcher warm = new OnlineMatcher(network, scan, List.of(v));
+        Stepper warm = stepper(network, scan, v);
         for (int i = 0; i < Math.min(20, scanPoints); i++) {
             warm.update(fixes.get(i));
         }
-        OnlineMatcher m = new OnlineMatcher(network, scan, List.of(v));
+        Stepper m = stepper(network, scan, v);
         long t0 = System.nanoTime();
         for (int i = 0; i < scanPoints; i++) {
             m.update(fixes.get(i));
@@ -147,6 +148,20 @@ public final class MatchBenchmark {
         double scanPerS = Math.max(0, scanPoints - 2) / ((System.nanoTime() - t0) / 1e9);
         return new VariantFigures(pointsPerS, percentile(latencies, n, 0.50) / 1e3,
                 percentile(latencies, n, 0.99) / 1e3, scanPerS);
+    }
+
+    /** One strategy's step per arriving fix. */
+    private interface Stepper {
+        void update(GpsFix fix);
+    }
+
+    private static Stepper stepper(RoadNetwork network, MatchOptions options, Variant v) {
+        if (v == Variant.TP) {
+            TopologyMatcher tp = new TopologyMatcher(network, options.tp(), options.stp());
+            return tp::update;
+        }
+        OnlineMatcher m = new OnlineMatcher(network, options, List.of(v));
+        return m::update;
     }
 
     private static double percentile(long[] sorted, int n, double q) {

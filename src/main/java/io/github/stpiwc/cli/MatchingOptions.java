@@ -6,6 +6,7 @@ import io.github.stpiwc.matching.MatchOptions;
 import io.github.stpiwc.osm.RoadProfile;
 import io.github.stpiwc.stp.CandidateRule;
 import io.github.stpiwc.stp.StpParameters;
+import io.github.stpiwc.tp.TpParameters;
 import io.github.stpiwc.trajectory.SpeedUnit;
 import io.github.stpiwc.trajectory.TripOptions;
 import java.time.ZoneId;
@@ -26,7 +27,7 @@ final class MatchingOptions {
 
     @Option(names = "--variant", split = ",", paramLabel = "V",
             description = "IWC variants to run, comma-separated: S0 (constant weights), GV (generalized), "
-                    + "AV (advanced), iwc (classic STP-IWC), or all (default).")
+                    + "AV (advanced), iwc (classic STP-IWC), TP (topology-aware, beyond the thesis), or all (default).")
     List<String> variants = new ArrayList<>(List.of("all"));
 
     @Option(names = "--window", paramLabel = "intersects|endpoints", defaultValue = "intersects",
@@ -72,6 +73,40 @@ final class MatchingOptions {
             description = "Floor of the angles a and b before their reciprocals are taken (AV, iwc) [rad] "
                     + "(default: ${DEFAULT-VALUE}, about 3 degrees).")
     double epsAngleRad;
+
+    @Option(names = "--tp-lag", paramLabel = "0|1|2|full", defaultValue = "2",
+            description = "TP: points a match waits for before it is decided online (0, 1 or 2), or full for the "
+                    + "offline best path over the whole trip (default: ${DEFAULT-VALUE}).")
+    String tpLag;
+
+    @Option(names = "--tp-radius", paramLabel = "M", defaultValue = "50",
+            description = "TP: candidates are the segments within this distance of a fix [m] (default: ${DEFAULT-VALUE}).")
+    double tpRadiusM;
+
+    @Option(names = "--tp-sigma", paramLabel = "M", defaultValue = "8",
+            description = "TP: standard deviation of GPS error, scale of the distance term [m] (default: ${DEFAULT-VALUE}).")
+    double tpSigmaM;
+
+    @Option(names = "--tp-heading", paramLabel = "K", defaultValue = "2",
+            description = "TP: weight of the heading term -K(1 - cos a) [1] (default: ${DEFAULT-VALUE}).")
+    double tpHeading;
+
+    @Option(names = "--tp-beta", paramLabel = "M", defaultValue = "5",
+            description = "TP: scale of the transition term -|route - straight| / beta [m] (default: ${DEFAULT-VALUE}).")
+    double tpBetaM;
+
+    @Option(names = "--tp-uturn", paramLabel = "M", defaultValue = "50",
+            description = "TP: route length charged for a U-turn inside a segment [m] (default: ${DEFAULT-VALUE}).")
+    double tpUturnM;
+
+    @Option(names = "--tp-max-gap", paramLabel = "S", defaultValue = "60",
+            description = "TP: a time gap longer than this restarts the path [s] (default: ${DEFAULT-VALUE}).")
+    double tpMaxGapS;
+
+    @Option(names = "--tp-min-move", paramLabel = "M", defaultValue = "10",
+            description = "TP: a fix closer than this to the last fix used is no new observation and shares its "
+                    + "match [m] (default: ${DEFAULT-VALUE}).")
+    double tpMinMoveM;
 
     @Option(names = "--speed-unit", paramLabel = "mps|kmh", defaultValue = "mps",
             description = "Unit of the speed column of a plain CSV trip: mps (m/s, default) or kmh (km/h).")
@@ -120,8 +155,19 @@ final class MatchingOptions {
             default -> throw new IllegalArgumentException("--window-index: unknown index '" + windowIndex
                     + "': choose one of strtree, none");
         };
+        int lag;
+        if (tpLag.equalsIgnoreCase("full")) {
+            lag = TpParameters.FULL_LAG;
+        } else {
+            try {
+                lag = Integer.parseInt(tpLag.trim());
+            } catch (NumberFormatException e) {
+                throw new IllegalArgumentException("--tp-lag must be 0, 1, 2 or full, got '" + tpLag + "'");
+            }
+        }
         return new MatchOptions(new StpParameters(minDistanceM, minAxisM, maxAxisM, growIfEmpty, rule, useIndex),
-                new IwcParameters(wd, epsDistanceM, epsAngleRad));
+                new IwcParameters(wd, epsDistanceM, epsAngleRad),
+                new TpParameters(lag, tpRadiusM, tpSigmaM, tpHeading, tpBetaM, tpUturnM, tpMaxGapS, tpMinMoveM));
     }
 
     TripOptions tripOptions() {

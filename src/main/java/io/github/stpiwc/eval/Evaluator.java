@@ -90,6 +90,9 @@ public final class Evaluator {
         int unmatched = 0;
         int[] counts = new int[Score.values().length];
         for (int i = 0; i < fixes.length; i++) {
+            if (fixes[i].index() < FIRST_JUDGED_INDEX) {
+                continue; // every matcher is judged on the same points
+            }
             if (chosen[i] == null) {
                 unmatched++;
             }

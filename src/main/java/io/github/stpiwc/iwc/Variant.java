@@ -1,8 +1,9 @@
 package io.github.stpiwc.iwc;
 
-import java.util.Locale;
-
-/** The four IWC variants of the thesis (sections 3.2 and 3.3), by their file-name codes. */
+/**
+ * The matching strategies by their file-name codes: the four IWC variants of the thesis (sections
+ * 3.2 and 3.3), which score each point alone, and TP, which matches along the road network.
+ */
 public enum Variant {
     /** IWC with constant weights, thesis section 3.3.1, Algorithm 4. */
     S0("S0"),
@@ -11,7 +12,9 @@ public enum Variant {
     /** Advanced IWC, thesis section 3.3.3, Algorithm 6. */
     AV("AV"),
     /** Classic STP-IWC, thesis section 3.2, Algorithm 3. */
-    IWC("iwc");
+    IWC("iwc"),
+    /** Topology-aware matching beyond the thesis: a Viterbi path over the road network (package tp). */
+    TP("TP");
 
     private final String code;
 
@@ -36,11 +39,16 @@ public enum Variant {
                 return v;
             }
         }
-        throw new IllegalArgumentException("unknown variant '" + code + "': choose one of S0, GV, AV, iwc, all");
+        throw new IllegalArgumentException("unknown variant '" + code + "': choose one of S0, GV, AV, iwc, TP, all");
+    }
+
+    /** Whether this is one of the thesis's four variants, scored point by point in the STP window. */
+    public boolean isThesisVariant() {
+        return this != TP;
     }
 
     @Override
     public String toString() {
-        return code.toLowerCase(Locale.ROOT).equals("iwc") ? "iwc" : code;
+        return code;
     }
 }

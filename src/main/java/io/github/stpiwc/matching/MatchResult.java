@@ -7,9 +7,10 @@ import java.util.List;
  * The points one variant was asked to match in a trip, in trip order.
  *
  * @param variant the variant
- * @param points  one per point 2 .. n-1 of the trip
+ * @param points  one per point it was asked to match (2 .. n-1 for the thesis variants, all for TP)
+ * @param restarts times a strategy with memory restarted its path (TP; 0 for the thesis variants)
  */
-public record MatchResult(Variant variant, List<MatchedPoint> points) {
+public record MatchResult(Variant variant, List<MatchedPoint> points, int restarts) {
 
     public MatchResult {
         points = List.copyOf(points);

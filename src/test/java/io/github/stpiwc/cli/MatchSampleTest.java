@@ -38,7 +38,7 @@ class MatchSampleTest {
         int exit = Main.run(new String[] {"match", "--variant", "XY", "--no-gpx"}, new PrintWriter(new StringWriter()),
                 new PrintWriter(e));
         assertEquals(ExitCodes.USAGE, exit);
-        assertTrue(e.toString().contains("choose one of S0, GV, AV, iwc, all"), e.toString());
+        assertTrue(e.toString().contains("choose one of S0, GV, AV, iwc, TP, all"), e.toString());
         assertEquals(1, e.toString().lines().count());
     }
 }
