@@ -21,6 +21,9 @@
     <jackson.version>2.23.0</jackson.version>
     <progressbar.version>0.10.2</progressbar.version>
     <junit.version>5.14.2</junit.version>
+    <!-- JUnit tags the default test run leaves out; the browser profile runs only the browser tests -->
+    <test.excludedGroups>browser</test.excludedGroups>
+    <test.groups></test.groups>
   </properties>
 
   <dependencies>
@@ -78,6 +81,10 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
+        <configuration>
+          <groups>${test.groups}</groups>
+          <excludedGroups>${test.excludedGroups}</excludedGroups>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
@@ -128,4 +135,15 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- mvn -Pbrowser test: load the HTML report in headless Chromium (needs the chromium command) -->
+    <profile>
+      <id>browser</id>
+      <properties>
+        <test.groups>browser</test.groups>
+        <test.excludedGroups></test.excludedGroups>
+      </properties>
+    </profile>
+  </profiles>
 </project>

@@ -8,8 +8,13 @@ import io.github.stpiwc.eval.ReportFormats;
 import io.github.stpiwc.eval.TrackReport;
 import io.github.stpiwc.eval.VariantScore;
 import io.github.stpiwc.gpx.AtomicFile;
+import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.MatchResult;
+import io.github.stpiwc.matching.TripMatcher;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
+import io.github.stpiwc.report.Evaluation;
+import io.github.stpiwc.report.ReportInput;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripReader;
 import java.io.IOException;
@@ -30,6 +35,7 @@ import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
@@ -89,12 +95,22 @@ final class EvaluateCommand implements Callable<Integer> {
     @Option(names = "--per-point", paramLabel = "FILE", description = "Also write every judged point with its score (CSV).")
     Path perPoint;
 
+    @Option(names = "--html", paramLabel = "FILE",
+            description = "Also write a self-contained HTML report of the trip: the evaluation table, the roads, the "
+                    + "true route, the GPS points and one layer per variant, points coloured by score. "
+                    + "One trip only (--osm, --trip, --truth), not with --dataset.")
+    Path html;
+
     @Mixin
     MatchingOptions matching;
 
     @Override
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
+        if (html != null && source.single == null) {
+            throw new ParameterException(spec.commandLine(),
+                    "--html draws one trip: use it with --osm, --trip and --truth, not with --dataset");
+        }
         Evaluator evaluator = new Evaluator(matching.matchOptions());
         var variants = matching.variantSet();
         var tripOptions = matching.tripOptions();
@@ -109,7 +125,14 @@ final class EvaluateCommand implements Callable<Integer> {
                 RoadNetwork network = reader.read(t.osm);
                 Trajectory trip = new TripReader(tripOptions).read(t.trip);
                 GroundTruth truth = GroundTruth.read(t.truth);
-                reports.add(evaluator.evaluate(t.name, network, trip, truth, variants, !noNearest));
+                Map<Variant, MatchResult> results = variants.isEmpty() ? Map.of()
+                        : new TripMatcher(network, matching.matchOptions()).match(trip, variants);
+                TrackReport trackReport = evaluator.evaluate(t.name, network, trip, truth, results, !noNearest);
+                reports.add(trackReport);
+                if (html != null) {
+                    MatchCommand.writeHtml(out, html, new ReportInput(t.name, network, trip, results,
+                            new Evaluation(truth, trackReport)));
+                }
                 if (bar != null) {
                     bar.step();
                     bar.setExtraMessage(t.name);

@@ -11,10 +11,13 @@ import io.github.stpiwc.matching.TripMatcher;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmLoadReport;
 import io.github.stpiwc.osm.OsmReader;
+import io.github.stpiwc.report.HtmlReport;
+import io.github.stpiwc.report.ReportInput;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripReader;
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
 import java.util.Locale;
@@ -56,6 +59,11 @@ final class MatchCommand implements Callable<Integer> {
     @Option(names = "--no-gpx", description = "Write only matches.csv, no per-candidate GPX files.")
     boolean noGpx;
 
+    @Option(names = "--html", paramLabel = "FILE",
+            description = "Also write a self-contained HTML report: the roads around the trip, the GPS points and "
+                    + "one layer per variant, viewable offline in a browser.")
+    Path html;
+
     @Mixin
     MatchingOptions matching;
 
@@ -95,10 +103,27 @@ final class MatchCommand implements Callable<Integer> {
                 stdout.println(summaryLine(r));
             }
             stdout.printf(Locale.ROOT, "wrote %d GPX files and matches.csv to %s (run %s)%n", files, out, dir.stamp());
+            if (html != null) {
+                writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), network, t, results, null));
+            }
             return ExitCodes.OK;
         } catch (IOException e) {
             throw new OutputException(out + ": cannot write (" + e.getMessage() + ")");
         }
+    }
+
+    /** Writes an HTML report and says where, how large and how long it took. */
+    static void writeHtml(PrintWriter stdout, Path file, ReportInput input) {
+        long start = System.nanoTime();
+        new HtmlReport().write(file, input);
+        long nanos = System.nanoTime() - start;
+        long bytes;
+        try {
+            bytes = Files.size(file);
+        } catch (IOException e) {
+            bytes = -1;
+        }
+        stdout.printf(Locale.ROOT, "wrote the HTML report %s (%.1f MB in %.0f ms)%n", file, bytes / 1e6, nanos / 1e6);
     }
 
     static void requireMatchable(Trajectory t) {

@@ -38,6 +38,19 @@ public final class Evaluator {
     /** Evaluates one track. */
     public TrackReport evaluate(String track, RoadNetwork network, Trajectory trip, GroundTruth truth,
                                 Collection<Variant> variants, boolean withNearest) {
+        Map<Variant, MatchResult> results = variants.isEmpty() ? Map.of()
+                : new TripMatcher(network, options).match(trip, variants);
+        return evaluate(track, network, trip, truth, results, withNearest);
+    }
+
+    /**
+     * Evaluates one track whose variants were already matched (with this evaluator's options), so
+     * that the caller can reuse the match results, for instance to draw them.
+     *
+     * @param results the result of each variant to score, in report order
+     */
+    public TrackReport evaluate(String track, RoadNetwork network, Trajectory trip, GroundTruth truth,
+                                Map<Variant, MatchResult> results, boolean withNearest) {
         RouteJudge judge = new RouteJudge(truth, network);
         int n = trip.size();
         int[] nearestTrue = new int[n];
@@ -46,22 +59,19 @@ public final class Evaluator {
         }
         Map<String, VariantScore> scores = new LinkedHashMap<>();
         List<PointScore> points = new ArrayList<>();
-        if (!variants.isEmpty()) {
-            Map<Variant, MatchResult> results = new TripMatcher(network, options).match(trip, variants);
-            for (MatchResult r : results.values()) {
-                int k = r.points().size();
-                GpsFix[] fixes = new GpsFix[k];
-                RoadEdge[] chosen = new RoadEdge[k];
-                long[] nanos = new long[k];
-                for (int i = 0; i < k; i++) {
-                    MatchedPoint p = r.points().get(i);
-                    fixes[i] = p.fix();
-                    chosen[i] = p.segment();
-                    nanos[i] = p.nanos();
-                }
-                scores.put(r.variant().code(), score(track, r.variant().code(), judge, nearestTrue, fixes, chosen,
-                        nanos, points));
+        for (MatchResult r : results.values()) {
+            int k = r.points().size();
+            GpsFix[] fixes = new GpsFix[k];
+            RoadEdge[] chosen = new RoadEdge[k];
+            long[] nanos = new long[k];
+            for (int i = 0; i < k; i++) {
+                MatchedPoint p = r.points().get(i);
+                fixes[i] = p.fix();
+                chosen[i] = p.segment();
+                nanos[i] = p.nanos();
             }
+            scores.put(r.variant().code(), score(track, r.variant().code(), judge, nearestTrue, fixes, chosen,
+                    nanos, points));
         }
         if (withNearest && n > FIRST_JUDGED_INDEX) {
             List<NearestRoadMatcher.Snap> snaps = new NearestRoadMatcher(network).match(trip, FIRST_JUDGED_INDEX);

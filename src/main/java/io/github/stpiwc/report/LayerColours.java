@@ -1,0 +1,20 @@
+package io.github.stpiwc.report;
+
+import io.github.stpiwc.iwc.Variant;
+
+/** The colour of each variant's layer, as CSS hex colours; distinct from the score colours of the page. */
+final class LayerColours {
+
+    private LayerColours() {
+    }
+
+    /** The layer colour of a variant: S0 blue, GV purple, AV cyan, iwc pink. */
+    static String of(Variant v) {
+        return switch (v) {
+            case S0 -> "#1f5fd6";
+            case GV -> "#8e44ad";
+            case AV -> "#0fa3b1";
+            case IWC -> "#e0489b";
+        };
+    }
+}
