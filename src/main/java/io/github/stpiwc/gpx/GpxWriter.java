@@ -29,9 +29,13 @@ public final class GpxWriter {
 
     /**
      * The thesis's file name: {@code yyyy_MM_dd_HH_mm_ss_XX_candidates_number_N.gpx}, with the run's
-     * stamp, the variant code XX and the window counter N.
+     * stamp, the variant code XX and the window counter N. TP, which also matches points 0 and 1 (no
+     * window counter), names its files by point index: {@code yyyy_MM_dd_HH_mm_ss_TP_point_I.gpx}.
      */
     public static String fileName(String runStamp, MatchedPoint p) {
+        if (!p.variant().isThesisVariant()) {
+            return runStamp + "_" + p.variant().code() + "_point_" + p.fix().index() + ".gpx";
+        }
         return runStamp + "_" + p.variant().code() + "_candidates_number_" + p.windowCounter() + ".gpx";
     }
 

@@ -42,6 +42,11 @@ public enum Variant {
         throw new IllegalArgumentException("unknown variant '" + code + "': choose one of S0, GV, AV, iwc, TP, all");
     }
 
+    /** The thesis's four variants: S0, GV, AV, iwc. */
+    public static java.util.EnumSet<Variant> thesisVariants() {
+        return java.util.EnumSet.of(S0, GV, AV, IWC);
+    }
+
     /** Whether this is one of the thesis's four variants, scored point by point in the STP window. */
     public boolean isThesisVariant() {
         return this != TP;

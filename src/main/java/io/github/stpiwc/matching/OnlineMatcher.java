@@ -35,11 +35,17 @@ public final class OnlineMatcher {
     /**
      * @param network  the road network to match on
      * @param options  the STP and IWC parameters
-     * @param variants the variants to run, in the order their results are returned
+     * @param variants the thesis variants to run, in the order their results are returned (TP has its
+     *                 own matcher, {@link io.github.stpiwc.tp.TopologyMatcher})
      */
     public OnlineMatcher(RoadNetwork network, MatchOptions options, Collection<Variant> variants) {
         if (variants.isEmpty()) {
             throw new IllegalArgumentException("at least one variant is needed");
+        }
+        for (Variant v : variants) {
+            if (!v.isThesisVariant()) {
+                throw new IllegalArgumentException(v + " is not a thesis variant: match it with TripMatcher");
+            }
         }
         this.collector = new CandidateCollector(network, options.stp());
         this.options = options;

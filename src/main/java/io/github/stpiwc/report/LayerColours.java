@@ -8,13 +8,14 @@ final class LayerColours {
     private LayerColours() {
     }
 
-    /** The layer colour of a variant: S0 blue, GV purple, AV cyan, iwc pink. */
+    /** The layer colour of a variant: S0 blue, GV purple, AV cyan, iwc pink, TP dark green. */
     static String of(Variant v) {
         return switch (v) {
             case S0 -> "#1f5fd6";
             case GV -> "#8e44ad";
             case AV -> "#0fa3b1";
             case IWC -> "#e0489b";
+            case TP -> "#1b7a3a";
         };
     }
 }

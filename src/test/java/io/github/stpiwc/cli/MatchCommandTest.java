@@ -24,7 +24,7 @@ import org.junit.jupiter.api.io.TempDir;
 class MatchCommandTest {
 
     private static final Pattern THESIS_NAME =
-            Pattern.compile("\\d{4}_\\d{2}_\\d{2}_\\d{2}_\\d{2}_\\d{2}_(S0|GV|AV|iwc)_candidates_number_\\d+\\.gpx");
+            Pattern.compile("\\d{4}_\\d{2}_\\d{2}_\\d{2}_\\d{2}_\\d{2}_((S0|GV|AV|iwc)_candidates_number|TP_point)_\\d+\\.gpx");
 
     @TempDir
     static Path out;
@@ -54,6 +54,7 @@ class MatchCommandTest {
         for (String v : new String[] {"S0:", "GV:", "AV:", "iwc:"}) {
             assertTrue(stdout.lines().anyMatch(l -> l.startsWith(v) && l.contains("359 points")), stdout);
         }
+        assertTrue(stdout.lines().anyMatch(l -> l.startsWith("TP:") && l.contains("361 points")), stdout);
     }
 
     @Test
@@ -61,7 +62,7 @@ class MatchCommandTest {
         List<Path> files = gpxFiles();
         List<String> rows = Files.readAllLines(out.resolve("matches.csv"));
         long matchedRows = rows.stream().skip(1).filter(r -> r.split(",", -1)[6].length() > 0).count();
-        assertEquals(1 + 4 * 359, rows.size());
+        assertEquals(1 + 4 * 359 + 361, rows.size()); // the thesis variants match points 2 .. n-1, TP all
         assertEquals(matchedRows, files.size());
         for (Path f : files) {
             assertTrue(THESIS_NAME.matcher(f.getFileName().toString()).matches(), f.toString());

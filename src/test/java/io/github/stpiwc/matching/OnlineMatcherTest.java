@@ -9,7 +9,6 @@ import io.github.stpiwc.Plane;
 import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadNetwork;
-import java.util.EnumSet;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -23,7 +22,7 @@ class OnlineMatcherTest {
     }
 
     private static OnlineMatcher matcher(RoadNetwork n) {
-        return new OnlineMatcher(n, MatchOptions.defaults(), EnumSet.allOf(Variant.class));
+        return new OnlineMatcher(n, MatchOptions.defaults(), Variant.thesisVariants());
     }
 
     @Test

@@ -57,10 +57,11 @@ class ReportInBrowserTest {
         Map<String, String> status = status(r.dom());
         assertEquals("drawn", status.get("state"), r.dom());
         assertFalse(status.containsKey("errors"));
-        assertEquals("network,truth,points,variant:S0,variant:GV,variant:AV,variant:iwc", status.get("layers"));
+        assertEquals("network,truth,points,variant:S0,variant:GV,variant:AV,variant:iwc,variant:TP", status.get("layers"));
         assertTrue(Integer.parseInt(status.get("segments")) > 1000, status.toString());
         assertTrue(Integer.parseInt(status.get("points")) > 100, status.toString());
-        assertEquals(4 * 982, Integer.parseInt(status.get("markers")), "every matched point of every variant");
+        // every matched point of the four thesis variants (points 2 .. n-1) and of TP (every point)
+        assertEquals(4 * 982 + 984, Integer.parseInt(status.get("markers")), "every matched point of every variant");
     }
 
     @Test
@@ -75,7 +76,7 @@ class ReportInBrowserTest {
         for (String column : new String[] {"candidates", "d [m]", "a [rad]", "b [rad]", "w_d", "weight", "score"}) {
             assertTrue(tip.contains("<th>" + column + "</th>"), column);
         }
-        for (String v : new String[] {"S0", "GV", "AV", "iwc"}) {
+        for (String v : new String[] {"S0", "GV", "AV", "iwc", "TP"}) {
             assertTrue(tip.contains("<th>" + v + "</th><td>matched</td>"), v);
         }
     }
@@ -99,7 +100,8 @@ class ReportInBrowserTest {
 
     @Test
     void eachVariantLayerCanBeShownAlone() throws Exception {
-        Map<String, Integer> colours = Map.of("S0", 0x1f5fd6, "GV", 0x8e44ad, "AV", 0x0fa3b1, "iwc", 0xe0489b);
+        Map<String, Integer> colours = Map.of("S0", 0x1f5fd6, "GV", 0x8e44ad, "AV", 0x0fa3b1, "iwc", 0xe0489b,
+                "TP", 0x1b7a3a);
         for (Map.Entry<String, Integer> e : colours.entrySet()) {
             Path png = OUT.resolve("report-00000051-" + e.getKey() + ".png");
             HeadlessChromium.Run r = chromium.screenshot(PAGE_51,

@@ -35,7 +35,7 @@ class ReportOfRecordedTripTest {
     void pageIsWellFormedAndHasEveryLayerWithTruth() {
         ReportPage page = t.pageWithTruth();
         page.assertWellFormed();
-        assertEquals(List.of("network", "truth", "points", "variant:S0", "variant:GV", "variant:AV", "variant:iwc"),
+        assertEquals(List.of("network", "truth", "points", "variant:S0", "variant:GV", "variant:AV", "variant:iwc", "variant:TP"),
                 page.layers());
         assertTrue(page.html.contains("<canvas id=\"map\""));
         assertEquals(ReportJson.FORMAT, page.data.get("format").asText());
@@ -54,7 +54,8 @@ class ReportOfRecordedTripTest {
                     + "<td>%.2f</td>", e.getKey(), s.position(), s.direction(), s.wrong(), s.goodnessPct());
             assertTrue(body.contains(row), "row of " + e.getKey() + ": " + row);
         }
-        assertEquals(List.of("S0", "GV", "AV", "iwc", "nearest"), new ArrayList<>(t.evaluation.scores().keySet()));
+        assertEquals(List.of("S0", "GV", "AV", "iwc", "TP", "nearest"),
+                new ArrayList<>(t.evaluation.scores().keySet()));
     }
 
     @Test
@@ -92,7 +93,8 @@ class ReportOfRecordedTripTest {
             assertEquals(r.variant().code(), v.get("code").asText());
             assertEquals(r.variant().lowerWins(), v.get("lowerWins").asBoolean());
             assertEquals(r.matched(), v.get("summary").get("matched").asInt());
-            assertEquals(982, r.points().size());
+            // the thesis variants match points 2 .. n-1, TP every point
+            assertEquals(r.variant().isThesisVariant() ? 982 : 984, r.points().size());
             for (String column : new String[] {"point", "status", "candidates", "segment", "distanceM", "aRad", "bRad",
                 "distanceWeight", "weight", "score"}) {
                 assertEquals(r.points().size(), v.get(column).size(), r.variant() + " " + column);
@@ -126,7 +128,11 @@ class ReportOfRecordedTripTest {
             VariantScore s = t.evaluation.scores().get(v.get("code").asText());
             Map<Integer, Integer> counts = new HashMap<>();
             int unjudged = 0;
-            for (JsonNode score : v.get("score")) {
+            for (int k = 0; k < v.get("score").size(); k++) {
+                JsonNode score = v.get("score").get(k);
+                if (v.get("point").get(k).asInt() < 2) {
+                    continue; // every matcher is judged on points 2 .. n-1
+                }
                 if (score.isNull()) {
                     unjudged++;
                 } else {
@@ -167,7 +173,7 @@ class ReportOfRecordedTripTest {
     void withoutTruthThereIsNoRouteNoScoreAndNoEvaluationTable() {
         ReportPage page = ReportPage.render(t.withoutTruth());
         page.assertWellFormed();
-        assertEquals(List.of("network", "points", "variant:S0", "variant:GV", "variant:AV", "variant:iwc"),
+        assertEquals(List.of("network", "points", "variant:S0", "variant:GV", "variant:AV", "variant:iwc", "variant:TP"),
                 page.layers());
         assertTrue(page.data.get("truth").isNull());
         for (JsonNode v : page.data.get("variants")) {
