@@ -79,7 +79,7 @@ final class MatchingOptions {
                     + "offline best path over the whole trip (default: ${DEFAULT-VALUE}).")
     String tpLag;
 
-    @Option(names = "--tp-radius", paramLabel = "M", defaultValue = "50",
+    @Option(names = "--tp-radius", paramLabel = "M", defaultValue = "80",
             description = "TP: candidates are the segments within this distance of a fix [m] (default: ${DEFAULT-VALUE}).")
     double tpRadiusM;
 
@@ -103,7 +103,7 @@ final class MatchingOptions {
             description = "TP: a time gap longer than this restarts the path [s] (default: ${DEFAULT-VALUE}).")
     double tpMaxGapS;
 
-    @Option(names = "--tp-min-move", paramLabel = "M", defaultValue = "10",
+    @Option(names = "--tp-min-move", paramLabel = "M", defaultValue = "6",
             description = "TP: a fix closer than this to the last fix used is no new observation and shares its "
                     + "match [m] (default: ${DEFAULT-VALUE}).")
     double tpMinMoveM;

@@ -127,7 +127,7 @@ public final class TopologyMatcher {
             // no new observation (Newson and Krumm: GPS error at a stop is not independent)
             Follower f = new Follower(fix, index, System.nanoTime() - t0);
             if (leader.released) {
-                return List.of(pointOf(leader, f.fix, f.index, f.nanos));
+                return List.of(pointOf(leader, nearer(f.fix, leader, null), f.fix, f.index, f.nanos));
             }
             leader.followers.add(f);
             return List.of();
@@ -162,6 +162,20 @@ public final class TopologyMatcher {
 
     /** Decides every point still waiting, from the best path over what has arrived. */
     public List<MatchedPoint> finish() {
+        Layer tail = pending.peekLast();
+        if (tail != null && !tail.followers.isEmpty()) {
+            // the trip's last fix always counts as an observation: nothing follows to place it
+            Follower f = tail.followers.remove(tail.followers.size() - 1);
+            State[] states = candidates(f.fix, LocalFrame.distanceM(tail.fix.latDeg(), tail.fix.lonDeg(),
+                    f.fix.latDeg(), f.fix.lonDeg()));
+            Layer end = states.length == 0 ? new Layer(f.fix, f.index, states, new double[0], new int[0], null)
+                    : step(f.fix, f.index, states);
+            end.nanos = f.nanos;
+            if (end.states.length > 0) {
+                last = end;
+            }
+            pending.addLast(end);
+        }
         if (last != null) {
             decideBack(last, Integer.MAX_VALUE);
         }
@@ -341,25 +355,57 @@ public final class TopologyMatcher {
             pending.pollFirst();
             l.released = true;
             out.add(pointOf(l, l.fix, l.index, l.nanos));
-            for (Follower f : l.followers) {
-                out.add(pointOf(l, f.fix, f.index, f.nanos));
+            if (!l.followers.isEmpty()) {
+                State next = nextState();
+                for (Follower f : l.followers) {
+                    out.add(pointOf(l, nearer(f.fix, l, next), f.fix, f.index, f.nanos));
+                }
+                l.followers.clear();
             }
-            l.followers.clear();
         }
         return out;
     }
 
-    /** The match of a fix: its own layer's decision, or that of the layer it follows. */
-    private MatchedPoint pointOf(Layer l, GpsFix fix, int index, long nanos) {
-        int j = index - 2;
-        if (l.states.length == 0) {
-            return new MatchedPoint(fix, j, Variant.TP, MatchStatus.NO_CANDIDATE, 0, null, null, null, Double.NaN,
-                    Double.NaN, Double.NaN, Double.NaN, Double.NaN, nanos);
+    /** The state of the next waiting fix with candidates: decided, or the best so far; null if none. */
+    private State nextState() {
+        for (Layer n : pending) {
+            if (n.states.length > 0) {
+                return n.states[n.decided >= 0 ? n.decided : n.best()];
+            }
         }
-        State s = l.states[l.decided];
+        return null;
+    }
+
+    /**
+     * The state a follower takes: its leader's, or the next fix's when the follower lies nearer to
+     * that segment (it stayed near its leader but may have crossed a node on the way on).
+     */
+    private static State nearer(GpsFix fix, Layer leader, State next) {
+        State own = leader.states[leader.decided];
+        if (next == null || next.edge == own.edge) {
+            return own;
+        }
+        LocalFrame f = LocalFrame.at(fix.latDeg(), fix.lonDeg());
+        double dOwn = RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), own.edge);
+        double dNext = RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), next.edge);
+        return dNext < dOwn ? next : own;
+    }
+
+    /** The match of a layer's own fix. */
+    private MatchedPoint pointOf(Layer l, GpsFix fix, int index, long nanos) {
+        if (l.states.length == 0) {
+            return new MatchedPoint(fix, index - 2, Variant.TP, MatchStatus.NO_CANDIDATE, 0, null, null, null,
+                    Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, nanos);
+        }
+        return pointOf(l, l.states[l.decided], fix, index, nanos);
+    }
+
+    /** The match of a fix to a state of layer l (its own, or one a follower takes). */
+    private static MatchedPoint pointOf(Layer l, State s, GpsFix fix, int index, long nanos) {
+        int j = index - 2;
         double d = fix == l.fix ? s.distanceM : RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()),
                 fix.latDeg(), fix.lonDeg(), s.edge);
         return new MatchedPoint(fix, j, Variant.TP, MatchStatus.MATCHED, l.states.length, s.edge, s.entry(), s.exit(),
-                l.score[l.decided], d, s.angleRad, Double.NaN, Double.NaN, nanos);
+                l.decided >= 0 ? l.score[l.decided] : Double.NaN, d, s.angleRad, Double.NaN, Double.NaN, nanos);
     }
 }

@@ -39,7 +39,7 @@ public record TpParameters(int lag, double radiusM, double sigmaM, double headin
 
     /** Online with a lag of 2 points, and the measured defaults. */
     public static TpParameters defaults() {
-        return new TpParameters(2, 50, 8, 2, 5, 50, 60, 10);
+        return new TpParameters(2, 80, 8, 2, 5, 50, 60, 6);
     }
 
     /** The same with another lag. */

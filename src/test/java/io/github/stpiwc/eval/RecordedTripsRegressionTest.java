@@ -8,6 +8,7 @@ import io.github.stpiwc.matching.MatchOptions;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
+import io.github.stpiwc.tp.TpParameters;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripOptions;
 import io.github.stpiwc.trajectory.TripReader;
@@ -26,25 +27,35 @@ class RecordedTripsRegressionTest {
 
     @ParameterizedTest(name = "track {0}")
     @CsvSource({
-        // track, judged, S0, GV, AV, iwc floors [%]        measured: S0 / GV / AV / iwc
-        "00000006, 1448, 98.4, 98.6, 98.7, 98.9", //                 98.69 / 98.90 / 99.03 / 99.17
-        "00000026,  359, 95.2, 96.6, 97.2, 97.4", //                 95.54 / 96.94 / 97.49 / 97.77
-        "00000051,  982, 97.5, 98.2, 99.0, 98.7", //                 97.86 / 98.57 / 99.29 / 99.08
-        "00000072,  967, 75.1, 74.8, 80.8, 74.2", //                 75.49 / 75.18 / 81.18 / 74.56
-        "00000085, 1084, 96.0, 96.1, 95.5, 95.1", //                 96.31 / 96.40 / 95.85 / 95.48
+        // track, judged, S0, GV, AV, iwc, TP online, TP offline floors [%]
+        //                                measured: S0 / GV / AV / iwc / TP online / TP offline
+        "00000006, 1448, 98.4, 98.6, 98.7, 98.9, 99.3, 99.6", // 98.69 / 98.90 / 99.03 / 99.17 / 99.59 / 99.86
+        "00000026,  359, 95.2, 96.6, 97.2, 97.4, 98.8, 99.7", // 95.54 / 96.94 / 97.49 / 97.77 / 99.16 / 100
+        "00000051,  982, 97.5, 98.2, 99.0, 98.7, 99.7, 99.7", // 97.86 / 98.57 / 99.29 / 99.08 / 100 / 100
+        "00000072,  967, 75.1, 74.8, 80.8, 74.2, 80.8, 80.8", // 75.49 / 75.18 / 81.18 / 74.56 / 81.18 / 81.18
+        "00000085, 1084, 96.0, 96.1, 95.5, 95.1, 98.7, 99.3", // 96.31 / 96.40 / 95.85 / 95.48 / 99.08 / 99.63
     })
-    void variantsKeepTheirShareOnTheTrueRoute(String track, int judged, double s0, double gv, double av, double iwc) {
+    void variantsKeepTheirShareOnTheTrueRoute(String track, int judged, double s0, double gv, double av, double iwc,
+                                              double tpOnline, double tpOffline) {
         Path dir = Path.of("data/kubicka", track);
         RoadNetwork network = new OsmReader(RoadProfile.CAR).read(dir.resolve("map.osm"));
         Trajectory trip = new TripReader(TripOptions.defaults()).read(dir.resolve("track.csv"));
-        TrackReport r = new Evaluator(MatchOptions.defaults()).evaluate(track, network, trip,
-                GroundTruth.read(dir.resolve("ground_truth_route.csv")), EnumSet.allOf(Variant.class), true);
-        Map<String, VariantScore> s = r.scores();
+        GroundTruth truth = GroundTruth.read(dir.resolve("ground_truth_route.csv"));
+        MatchOptions online = MatchOptions.defaults();
+        Map<String, VariantScore> s = new Evaluator(online).evaluate(track, network, trip, truth,
+                EnumSet.allOf(Variant.class), true).scores();
         assertEquals(judged, s.get("iwc").judged());
+        assertEquals(judged, s.get("TP").judged(), "every matcher is judged on the same points");
         assertAtLeast(s0, s.get("S0"), "S0");
         assertAtLeast(gv, s.get("GV"), "GV");
         assertAtLeast(av, s.get("AV"), "AV");
         assertAtLeast(iwc, s.get("iwc"), "iwc");
+        assertAtLeast(tpOnline, s.get("TP"), "TP online");
+        assertTrue(s.get("TP").goodnessPct() >= s.get("nearest").goodnessPct(), "TP never below nearest-road");
+        MatchOptions offline = online.withTp(online.tp().withLag(TpParameters.FULL_LAG));
+        VariantScore tp = new Evaluator(offline).evaluate(track, network, trip, truth, EnumSet.of(Variant.TP), false)
+                .scores().get("TP");
+        assertAtLeast(tpOffline, tp, "TP offline");
     }
 
     private static void assertAtLeast(double floorPct, VariantScore s, String variant) {

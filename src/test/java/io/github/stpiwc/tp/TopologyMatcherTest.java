@@ -1,0 +1,128 @@
+package io.github.stpiwc.tp;
+
+import static io.github.stpiwc.Plane.fix;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.stpiwc.Plane;
+import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.network.Oneway;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.stp.StpParameters;
+import io.github.stpiwc.trajectory.GpsFix;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The online state and step of TP on hand-made roads. */
+class TopologyMatcherTest {
+
+    /**
+     * A main road along y = 0 (way 1) and, 12 m north of it, a parallel road (way 2) that joins it
+     * only through a long detour: node 3 to node 4 via (500, 300).
+     */
+    private static RoadNetwork parallelRoads() {
+        return new Plane().node(1, -300, 0).node(2, 300, 0).node(3, -300, 12).node(4, 300, 12)
+                .node(5, 0, 300).node(6, 600, 300)
+                .way(1, Oneway.NO, 1, 2).way(2, Oneway.NO, 3, 4).way(3, Oneway.NO, 4, 6, 5)
+                .network();
+    }
+
+    private static TopologyMatcher matcher(RoadNetwork n, int lag) {
+        return new TopologyMatcher(n, TpParameters.defaults().withLag(lag), StpParameters.defaults());
+    }
+
+    @Test
+    void onlineMatchIsDecidedExactlyLagPointsLater() {
+        TopologyMatcher m = matcher(parallelRoads(), 2);
+        List<Integer> decidedAt = new ArrayList<>();
+        for (int i = 0; i < 10; i++) {
+            for (MatchedPoint p : m.update(fix(i, i, -200 + 10 * i, 1, 10))) {
+                assertEquals(i - 2, p.fix().index(), "point decided when two more have arrived");
+                decidedAt.add(p.fix().index());
+            }
+        }
+        List<MatchedPoint> rest = m.finish();
+        assertEquals(List.of(8, 9), rest.stream().map(p -> p.fix().index()).toList());
+        assertEquals(8, decidedAt.size());
+    }
+
+    @Test
+    void everyPointIsMatchedTheFirstTwoIncluded() {
+        TopologyMatcher m = matcher(parallelRoads(), 0);
+        List<MatchedPoint> out = new ArrayList<>();
+        for (int i = 0; i < 5; i++) {
+            out.addAll(m.update(fix(i, i, -200 + 10 * i, 2, 10)));
+        }
+        out.addAll(m.finish());
+        assertEquals(5, out.size());
+        for (MatchedPoint p : out) {
+            assertTrue(p.isMatched());
+            assertEquals(1, p.segment().wayId());
+        }
+    }
+
+    @Test
+    void continuityKeepsTheMainRoadThroughADriftTowardsTheParallelOne() {
+        // fixes drift to 7-8 m north for a few seconds: nearer the parallel road, which the network
+        // reaches only by a long detour, so the offline path stays on the main road
+        double[] y = {1, 1, 2, 7, 8, 8, 7, 2, 1, 1};
+        TopologyMatcher m = matcher(parallelRoads(), TpParameters.FULL_LAG);
+        List<MatchedPoint> out = new ArrayList<>();
+        for (int i = 0; i < y.length; i++) {
+            out.addAll(m.update(fix(i, i, -200 + 10 * i, y[i], 10)));
+        }
+        assertTrue(out.isEmpty(), "offline decides at the end");
+        out.addAll(m.finish());
+        for (MatchedPoint p : out) {
+            assertEquals(1, p.segment().wayId(), "point " + p.fix().index());
+        }
+    }
+
+    @Test
+    void timeGapRestartsThePathAndIsCounted() {
+        TopologyMatcher m = matcher(parallelRoads(), 2);
+        for (int i = 0; i < 4; i++) {
+            m.update(fix(i, i, -200 + 10 * i, 1, 10));
+        }
+        m.update(fix(4, 4 + 3600, -150, 1, 10));
+        m.update(fix(5, 5 + 3600, -140, 1, 10));
+        m.finish();
+        assertEquals(1, m.restarts());
+    }
+
+    @Test
+    void parkedCarStaysOnOneRoad() {
+        // 60 fixes jittering by a metre around a point 4 m from the main road and 8 m from the other
+        TopologyMatcher m = matcher(parallelRoads(), 2);
+        List<MatchedPoint> out = new ArrayList<>();
+        for (int i = 0; i < 5; i++) {
+            out.addAll(m.update(fix(i, i, -100 + 10 * i, 1, 10)));
+        }
+        for (int i = 5; i < 65; i++) {
+            out.addAll(m.update(fix(i, i, -50 + Math.sin(i), 4 + Math.cos(i), 0)));
+        }
+        out.addAll(m.finish());
+        assertEquals(65, out.size());
+        for (MatchedPoint p : out) {
+            assertEquals(1, p.segment().wayId(), "point " + p.fix().index());
+        }
+    }
+
+    @Test
+    void onewayIsNotDrivenAgainstItsDirection() {
+        // two oneway roads 10 m apart, one per direction; the car drives west along the middle
+        RoadNetwork n = new Plane().node(1, -300, 0).node(2, 300, 0).node(3, 300, 10).node(4, -300, 10)
+                .way(1, Oneway.FORWARD, 1, 2).way(2, Oneway.FORWARD, 3, 4).network();
+        TopologyMatcher m = matcher(n, 2);
+        List<MatchedPoint> out = new ArrayList<>();
+        for (int i = 0; i < 8; i++) {
+            GpsFix f = fix(i, i, 100 - 10 * i, 4, 10);
+            out.addAll(m.update(f));
+        }
+        out.addAll(m.finish());
+        for (MatchedPoint p : out) {
+            assertEquals(2, p.segment().wayId(), "point " + p.fix().index());
+        }
+    }
+}
