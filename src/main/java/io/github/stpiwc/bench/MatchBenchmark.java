@@ -6,7 +6,7 @@ import io.github.stpiwc.matching.OnlineMatcher;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
-import io.github.stpiwc.stp.StpParameters;
+import io.github.stpiwc.network.SegmentIndex;
 import io.github.stpiwc.tp.TopologyMatcher;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
@@ -87,9 +87,9 @@ public final class MatchBenchmark {
         double load = Double.POSITIVE_INFINITY;
         RoadNetwork network = null;
         for (int i = 0; i < settings.loadRuns(); i++) {
+            // no forced GC before a load: it would shrink the heap and make the load pay for regrowing it
             sax = Math.min(sax, saxOnlySeconds(osm));
             network = null;
-            gc();
             long t0 = System.nanoTime();
             network = new OsmReader(profile).read(osm);
             load = Math.min(load, (System.nanoTime() - t0) / 1e9);
@@ -98,15 +98,11 @@ public final class MatchBenchmark {
         Runtime rt = Runtime.getRuntime();
         double heapMb = (rt.totalMemory() - rt.freeMemory()) / 1e6;
         Map<Variant, VariantFigures> out = new LinkedHashMap<>();
-        MatchOptions scan = options.withStp(withoutIndex(options.stp()));
+        MatchOptions scan = options.withStp(options.stp().withIndex(SegmentIndex.NONE));
         for (Variant v : variants) {
             out.put(v, measure(network, trip, options, scan, v, settings));
         }
         return new Figures(bytes, load, sax, heapMb, network.edges().size(), trip.size(), out);
-    }
-
-    private static StpParameters withoutIndex(StpParameters p) {
-        return new StpParameters(p.minDistanceM(), p.minAxisM(), p.maxAxisM(), p.growIfEmpty(), p.rule(), false);
     }
 
     private static VariantFigures measure(RoadNetwork network, Trajectory trip, MatchOptions indexed,

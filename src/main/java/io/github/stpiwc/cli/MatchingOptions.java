@@ -3,6 +3,7 @@ package io.github.stpiwc.cli;
 import io.github.stpiwc.iwc.IwcParameters;
 import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.matching.MatchOptions;
+import io.github.stpiwc.network.SegmentIndex;
 import io.github.stpiwc.osm.RoadProfile;
 import io.github.stpiwc.stp.CandidateRule;
 import io.github.stpiwc.stp.StpParameters;
@@ -35,9 +36,9 @@ final class MatchingOptions {
                     + "only segments with both end nodes inside it.")
     String window;
 
-    @Option(names = "--window-index", paramLabel = "strtree|none", defaultValue = "strtree",
-            description = "Find window segments in a spatial index (default) or scan every segment of the map "
-                    + "for every point, as the thesis does (none).")
+    @Option(names = "--window-index", paramLabel = "grid|strtree|none", defaultValue = "grid",
+            description = "Find window segments in a uniform grid (default), a JTS STR-tree, or scan every segment "
+                    + "of the map for every point, as the thesis does (none).")
     String windowIndex;
 
     @Option(names = "--min-distance", paramLabel = "M", defaultValue = "5",
@@ -149,11 +150,12 @@ final class MatchingOptions {
             default -> throw new IllegalArgumentException("--window: unknown rule '" + window
                     + "': choose one of intersects, endpoints");
         };
-        boolean useIndex = switch (windowIndex.toLowerCase(Locale.ROOT)) {
-            case "strtree" -> true;
-            case "none" -> false;
+        SegmentIndex index = switch (windowIndex.toLowerCase(Locale.ROOT)) {
+            case "grid" -> SegmentIndex.GRID;
+            case "strtree" -> SegmentIndex.STRTREE;
+            case "none" -> SegmentIndex.NONE;
             default -> throw new IllegalArgumentException("--window-index: unknown index '" + windowIndex
-                    + "': choose one of strtree, none");
+                    + "': choose one of grid, strtree, none");
         };
         int lag;
         if (tpLag.equalsIgnoreCase("full")) {
@@ -165,7 +167,7 @@ final class MatchingOptions {
                 throw new IllegalArgumentException("--tp-lag must be 0, 1, 2 or full, got '" + tpLag + "'");
             }
         }
-        return new MatchOptions(new StpParameters(minDistanceM, minAxisM, maxAxisM, growIfEmpty, rule, useIndex),
+        return new MatchOptions(new StpParameters(minDistanceM, minAxisM, maxAxisM, growIfEmpty, rule, index),
                 new IwcParameters(wd, epsDistanceM, epsAngleRad),
                 new TpParameters(lag, tpRadiusM, tpSigmaM, tpHeading, tpBetaM, tpUturnM, tpMaxGapS, tpMinMoveM));
     }

@@ -3,7 +3,8 @@ package io.github.stpiwc.network;
 import java.util.Arrays;
 
 /**
- * The coordinates of every node of an extract, in primitive arrays (24 bytes a node), looked up by
+ * The coordinates of every node of an extract, in primitive arrays (24 bytes a node, and the graph
+ * vertex once one is made for the node), looked up by
  * OSM id with a binary search. OSM files list nodes by ascending id; when one does not, the arrays
  * are sorted once, on the first look-up.
  */
@@ -12,6 +13,7 @@ final class NodeCoordinates {
     private long[] ids = new long[1024];
     private double[] lat = new double[1024];
     private double[] lon = new double[1024];
+    private RoadNode[] vertex = new RoadNode[1024];
     private int size;
     private boolean sorted = true;
 
@@ -21,6 +23,7 @@ final class NodeCoordinates {
             ids = Arrays.copyOf(ids, n);
             lat = Arrays.copyOf(lat, n);
             lon = Arrays.copyOf(lon, n);
+            vertex = Arrays.copyOf(vertex, n);
         }
         if (size > 0 && id <= ids[size - 1]) {
             sorted = false;
@@ -54,6 +57,15 @@ final class NodeCoordinates {
         return lon[slot];
     }
 
+    /** The graph vertex made for a slot, or null. */
+    RoadNode vertex(int slot) {
+        return vertex[slot];
+    }
+
+    void setVertex(int slot, RoadNode n) {
+        vertex[slot] = n;
+    }
+
     private void sort() {
         Integer[] order = new Integer[size];
         for (int i = 0; i < size; i++) {
@@ -61,17 +73,20 @@ final class NodeCoordinates {
         }
         // stable: of repeated ids, the one read last stays last
         Arrays.sort(order, (a, b) -> Long.compare(ids[a], ids[b]));
-        long[] i2 = new long[size];
-        double[] la2 = new double[size];
-        double[] lo2 = new double[size];
+        long[] i2 = new long[ids.length];
+        double[] la2 = new double[ids.length];
+        double[] lo2 = new double[ids.length];
+        RoadNode[] v2 = new RoadNode[ids.length];
         for (int k = 0; k < size; k++) {
             i2[k] = ids[order[k]];
             la2[k] = lat[order[k]];
             lo2[k] = lon[order[k]];
+            v2[k] = vertex[order[k]];
         }
         ids = i2;
         lat = la2;
         lon = lo2;
+        vertex = v2;
         sorted = true;
     }
 }

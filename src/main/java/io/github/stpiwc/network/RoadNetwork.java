@@ -11,9 +11,9 @@ import org.locationtech.jts.index.strtree.STRtree;
 
 /**
  * The road network of spec section 2: a JGraphT {@link Multigraph} of road segments, with its
- * nodes and segments also held in dense lists, and the segments in a spatial index (a JTS
- * {@link STRtree} over their bounding boxes in degrees) so that the candidates of a window are
- * found without scanning the whole graph.
+ * nodes and segments also held in dense lists, and the segments in a spatial index (a uniform grid
+ * over their bounding boxes in degrees, or on request a JTS {@link STRtree}) so that the candidates
+ * of a window are found without scanning the whole graph.
  */
 public final class RoadNetwork {
 
@@ -21,7 +21,8 @@ public final class RoadNetwork {
     private final List<RoadNode> nodes;
     private final List<RoadEdge> edges;
     private final String profile;
-    private final STRtree index;
+    private final SegmentGrid grid;
+    private volatile STRtree strTree;
 
     /**
      * @param graph   the road graph, built from {@code nodes} and {@code edges}
@@ -35,13 +36,25 @@ public final class RoadNetwork {
         this.nodes = Collections.unmodifiableList(nodes);
         this.edges = Collections.unmodifiableList(edges);
         this.profile = profile;
-        this.index = new STRtree();
-        for (RoadEdge e : edges) {
-            index.insert(envelopeOf(e), e);
+        this.grid = new SegmentGrid(this.edges);
+    }
+
+    private STRtree strTree() {
+        STRtree t = strTree;
+        if (t == null) {
+            synchronized (this) {
+                t = strTree;
+                if (t == null) {
+                    t = new STRtree();
+                    for (RoadEdge e : edges) {
+                        t.insert(envelopeOf(e), e);
+                    }
+                    t.build();
+                    strTree = t;
+                }
+            }
         }
-        if (!edges.isEmpty()) {
-            index.build();
-        }
+        return t;
     }
 
     private static Envelope envelopeOf(RoadEdge e) {
@@ -69,22 +82,26 @@ public final class RoadNetwork {
     }
 
     /**
-     * Visits every segment whose bounding box meets the given box (degrees); the visitor then
-     * decides with exact geometry. Without an index ({@code useIndex = false}) every segment of the
+     * Visits every segment whose bounding box meets the given box (degrees), each once; the
+     * visitor then decides with exact geometry. With {@link SegmentIndex#NONE} every segment of the
      * graph is visited, as the thesis's Algorithm 1 (lines 14-20) does.
      */
-    public void visitSegments(double minLon, double minLat, double maxLon, double maxLat, boolean useIndex,
+    public void visitSegments(double minLon, double minLat, double maxLon, double maxLat, SegmentIndex index,
                               Consumer<RoadEdge> visitor) {
-        if (!useIndex) {
-            for (RoadEdge e : edges) {
-                visitor.accept(e);
+        switch (index) {
+            case NONE -> {
+                for (RoadEdge e : edges) {
+                    visitor.accept(e);
+                }
             }
-            return;
+            case GRID -> grid.query(minLon, minLat, maxLon, maxLat, visitor);
+            case STRTREE -> {
+                if (!edges.isEmpty()) {
+                    strTree().query(new Envelope(minLon, maxLon, minLat, maxLat),
+                            item -> visitor.accept((RoadEdge) item));
+                }
+            }
         }
-        if (edges.isEmpty()) {
-            return;
-        }
-        index.query(new Envelope(minLon, maxLon, minLat, maxLat), item -> visitor.accept((RoadEdge) item));
     }
 
     /**
@@ -101,8 +118,7 @@ public final class RoadNetwork {
         for (double r = firstRadiusM; ; r *= 2) {
             double dLat = r / LocalFrame.METRES_PER_DEG_LAT;
             double dLon = r / frame.metresPerDegLon();
-            visitor.limitM = r;
-            visitSegments(lonDeg - dLon, latDeg - dLat, lonDeg + dLon, latDeg + dLat, true, visitor);
+            visitSegments(lonDeg - dLon, latDeg - dLat, lonDeg + dLon, latDeg + dLat, SegmentIndex.GRID, visitor);
             // only a segment within r is sure to be the nearest: one outside may be beaten by
             // a segment whose box lies outside this query
             if (visitor.best != null && visitor.bestDistanceM <= r) {
@@ -125,7 +141,6 @@ public final class RoadNetwork {
         private final LocalFrame frame;
         RoadEdge best;
         double bestDistanceM = Double.POSITIVE_INFINITY;
-        double limitM;
 
         NearestVisitor(LocalFrame frame) {
             this.frame = frame;

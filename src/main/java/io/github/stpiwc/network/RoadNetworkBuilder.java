@@ -4,21 +4,36 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import org.jgrapht.graph.Multigraph;
 
 /**
  * Builds a {@link RoadNetwork} from ways (spec section 2): one segment per pair of consecutive
  * nodes; a way is cut where it references an unknown node, and a repeated node splits it (no
  * self-loops). Only nodes used by a segment become vertices.
+ *
+ * <p>The JGraphT graph is filled on a writer thread, in batches handed over as ways arrive, so
+ * that a reader that streams a file overlaps parsing with building the graph; {@link #build}
+ * waits for it. One builder is fed from one thread.
  */
 public final class RoadNetworkBuilder {
+
+    /** Segments handed to the graph writer at a time. */
+    private static final int BATCH = 8192;
 
     private final NodeCoordinates coordinates = new NodeCoordinates();
     private final Map<String, String> highways = new HashMap<>();
     private final Multigraph<RoadNode, RoadEdge> graph = new Multigraph<>(null, null, false);
-    private final Map<Long, RoadNode> vertices = new HashMap<>();
     private final List<RoadNode> nodes = new ArrayList<>();
     private final List<RoadEdge> edges = new ArrayList<>();
+    private List<RoadNode> newVertices = new ArrayList<>();
+    private List<RoadEdge> newEdges = new ArrayList<>();
+    private ExecutorService writer;
+    private Future<?> written;
+    private final List<DeferredWay> deferred = new ArrayList<>();
     private long waysCut;
     private long waysWithoutSegment;
 
@@ -38,6 +53,21 @@ public final class RoadNetworkBuilder {
      * @param refs    its node ids in way order
      */
     public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long... refs) {
+        for (long ref : refs) {
+            if (coordinates.slotOf(ref) < 0) {
+                // perhaps listed later in the file: decided when the network is built
+                deferred.add(new DeferredWay(wayId, highway, name, oneway, refs.clone()));
+                return this;
+            }
+        }
+        return addWay(wayId, highway, name, oneway, refs);
+    }
+
+    /** A way that referenced a node not yet known. */
+    private record DeferredWay(long wayId, String highway, String name, Oneway oneway, long[] refs) {
+    }
+
+    private RoadNetworkBuilder addWay(long wayId, String highway, String name, Oneway oneway, long... refs) {
         boolean cut = false;
         int before = edges.size();
         String sharedHighway = highways.computeIfAbsent(highway, h -> h);
@@ -57,7 +87,10 @@ public final class RoadNetworkBuilder {
             RoadNode nb = vertex(refs[i + 1], b);
             RoadEdge e = new RoadEdge(edges.size(), wayId, i, na, nb, sharedHighway, name, oneway);
             edges.add(e);
-            graph.addEdge(na, nb, e);
+            newEdges.add(e);
+        }
+        if (newEdges.size() >= BATCH) {
+            handOver();
         }
         if (cut) {
             waysCut++;
@@ -69,22 +102,22 @@ public final class RoadNetworkBuilder {
     }
 
     private RoadNode vertex(long osmId, int slot) {
-        RoadNode n = vertices.get(osmId);
+        RoadNode n = coordinates.vertex(slot);
         if (n == null) {
             n = new RoadNode(nodes.size(), osmId, coordinates.lat(slot), coordinates.lon(slot));
-            vertices.put(osmId, n);
+            coordinates.setVertex(slot, n);
             nodes.add(n);
-            graph.addVertex(n);
+            newVertices.add(n);
         }
         return n;
     }
 
-    /** Ways cut at one or more unknown nodes so far. */
+    /** Ways cut at one or more unknown nodes so far (final once {@link #build} has run). */
     public long waysCut() {
         return waysCut;
     }
 
-    /** Ways that gave no segment so far. */
+    /** Ways that gave no segment so far (final once {@link #build} has run). */
     public long waysWithoutSegment() {
         return waysWithoutSegment;
     }
@@ -99,8 +132,55 @@ public final class RoadNetworkBuilder {
         return nodes.size();
     }
 
+    /** Hands the vertices and segments made since the last hand-over to the graph writer. */
+    private void handOver() {
+        if (newEdges.isEmpty() && newVertices.isEmpty()) {
+            return;
+        }
+        if (writer == null) {
+            writer = Executors.newSingleThreadExecutor(r -> {
+                Thread t = new Thread(r, "road-graph-writer");
+                t.setDaemon(true);
+                return t;
+            });
+        }
+        List<RoadNode> vs = newVertices;
+        List<RoadEdge> es = newEdges;
+        newVertices = new ArrayList<>();
+        newEdges = new ArrayList<>();
+        // the single writer runs batches in order: a segment's vertices are always added before it
+        written = writer.submit(() -> {
+            for (RoadNode v : vs) {
+                graph.addVertex(v);
+            }
+            for (RoadEdge e : es) {
+                graph.addEdge(e.first(), e.second(), e);
+            }
+        });
+    }
+
     /** The network of the ways added, with its spatial index built. */
     public RoadNetwork build(String profile) {
-        return new RoadNetwork(graph, nodes, edges, profile);
+        for (DeferredWay w : deferred) {
+            addWay(w.wayId, w.highway, w.name, w.oneway, w.refs);
+        }
+        deferred.clear();
+        handOver();
+        // the spatial index is built here while the writer finishes the graph
+        RoadNetwork network = new RoadNetwork(graph, nodes, edges, profile);
+        if (writer != null) {
+            try {
+                written.get();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IllegalStateException("interrupted while building the road graph", e);
+            } catch (ExecutionException e) {
+                throw new IllegalStateException("cannot build the road graph: " + e.getCause(), e.getCause());
+            } finally {
+                writer.shutdown();
+                writer = null;
+            }
+        }
+        return network;
     }
 }

@@ -10,9 +10,7 @@ import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
 import java.util.zip.GZIPInputStream;
 import javax.xml.XMLConstants;
 import javax.xml.parsers.ParserConfigurationException;
@@ -26,8 +24,9 @@ import org.xml.sax.helpers.DefaultHandler;
 
 /**
  * Reads OSM XML ({@code .osm}, or gzip-compressed {@code .osm.gz}) into a {@link RoadNetwork} (spec
- * section 2) in one streaming SAX pass. Node coordinates are kept in primitive arrays and only the
- * ways that the {@link RoadProfile} keeps are held until the graph is built. The parser refuses
+ * section 2) in one streaming SAX pass: node coordinates go to primitive arrays, and each way the
+ * {@link RoadProfile} keeps becomes segments as soon as it is read, while a second thread fills
+ * the graph (see {@link RoadNetworkBuilder}). The parser refuses
  * any DOCTYPE, so external entities (XXE) are never resolved and entity expansion cannot explode.
  */
 public final class OsmReader {
@@ -123,10 +122,6 @@ public final class OsmReader {
         return "malformed XML: " + m;
     }
 
-    /** A kept way, until the nodes are all known. */
-    private record KeptWay(long id, long[] refs, String highway, String name, Oneway oneway) {
-    }
-
     private final class Handler extends DefaultHandler {
         private final Path file;
         private Locator locator;
@@ -134,8 +129,8 @@ public final class OsmReader {
         private final RoadNetworkBuilder builder = new RoadNetworkBuilder();
         private long nodeCount;
 
-        private final List<KeptWay> kept = new ArrayList<>();
         private long waysSeen;
+        private long waysKept;
 
         private boolean inWay;
         private long wayId;
@@ -258,26 +253,25 @@ public final class OsmReader {
             if (inWay && "way".equals(qName)) {
                 inWay = false;
                 if (profile.keeps(highway, area)) {
-                    kept.add(new KeptWay(wayId, Arrays.copyOf(refs, refCount), highway,
-                            name == null ? "" : name, onewayOf(highway, onewayTag, junction)));
+                    waysKept++;
+                    builder.way(wayId, highway, name == null ? "" : name, onewayOf(highway, onewayTag, junction),
+                            Arrays.copyOf(refs, refCount));
                 }
             }
         }
 
         RoadNetwork build(long bytes) {
-            for (KeptWay w : kept) {
-                builder.way(w.id, w.highway, w.name, w.oneway, w.refs);
-            }
+            RoadNetwork network = builder.build(profile.cliName());
             long empty = builder.waysWithoutSegment();
-            lastReport = new OsmLoadReport(nodeCount, waysSeen, kept.size(), builder.waysCut(), empty,
+            lastReport = new OsmLoadReport(nodeCount, waysSeen, waysKept, builder.waysCut(), empty,
                     builder.nodeCount(), builder.segmentCount(), bytes);
             if (builder.segmentCount() == 0) {
                 throw new InputException(file, 0, 0, "no road segment for profile '" + profile.cliName() + "': "
-                        + waysSeen + " ways seen, " + kept.size() + " kept by the profile, " + empty
+                        + waysSeen + " ways seen, " + waysKept + " kept by the profile, " + empty
                         + " of those without two known nodes"
                         + (profile == RoadProfile.CAR ? " (try --profile all)" : ""));
             }
-            return builder.build(profile.cliName());
+            return network;
         }
     }
 

@@ -68,7 +68,7 @@ final class NetworkClip {
         if (trip.size() > 0) {
             double dLat = marginM / LocalFrame.METRES_PER_DEG_LAT;
             double dLon = marginM / frame.metresPerDegLon();
-            network.visitSegments(minLon - dLon, minLat - dLat, maxLon + dLon, maxLat + dLat, true,
+            network.visitSegments(minLon - dLon, minLat - dLat, maxLon + dLon, maxLat + dLat, io.github.stpiwc.network.SegmentIndex.GRID,
                     e -> add(e, edges, nodes, edgeSlot, nodeSlot));
         }
         for (MatchResult r : results) {

@@ -37,7 +37,7 @@ public final class CandidateCollector {
 
     private List<RoadEdge> collectOnce(StpWindow w) {
         Collector c = new Collector(w, parameters.rule());
-        network.visitSegments(w.minLonDeg(), w.minLatDeg(), w.maxLonDeg(), w.maxLatDeg(), parameters.useIndex(), c);
+        network.visitSegments(w.minLonDeg(), w.minLatDeg(), w.maxLonDeg(), w.maxLatDeg(), parameters.index(), c);
         return c.found;
     }
 

@@ -1,5 +1,7 @@
 package io.github.stpiwc.stp;
 
+import io.github.stpiwc.network.SegmentIndex;
+
 /**
  * The numbers of the STP stage (spec sections 4 and 5).
  *
@@ -11,11 +13,11 @@ package io.github.stpiwc.stp;
  * @param growIfEmpty  how many times an empty window is doubled about its centre before the point
  *                     is reported unmatched (0: the thesis's behaviour)
  * @param rule         which segments of the window are candidates
- * @param useIndex     look segments up in the spatial index; {@code false} scans every segment of
- *                     the graph, as the thesis does
+ * @param index        how segments are looked up: a spatial index, or {@link SegmentIndex#NONE} to
+ *                     scan every segment of the graph, as the thesis does
  */
 public record StpParameters(double minDistanceM, double minAxisM, double maxAxisM, int growIfEmpty,
-                            CandidateRule rule, boolean useIndex) {
+                            CandidateRule rule, SegmentIndex index) {
 
     public StpParameters {
         if (!(minDistanceM > 0) || !(minAxisM > 0)) {
@@ -31,8 +33,13 @@ public record StpParameters(double minDistanceM, double minAxisM, double maxAxis
         }
     }
 
-    /** The defaults of the spec: 5 m, 5 m, 300 m, 4 doublings, intersecting segments, indexed. */
+    /** The same with another segment look-up. */
+    public StpParameters withIndex(SegmentIndex other) {
+        return new StpParameters(minDistanceM, minAxisM, maxAxisM, growIfEmpty, rule, other);
+    }
+
+    /** The defaults of the spec: 5 m, 5 m, 300 m, 4 doublings, intersecting segments, grid index. */
     public static StpParameters defaults() {
-        return new StpParameters(5, 5, 300, 4, CandidateRule.INTERSECTS, true);
+        return new StpParameters(5, 5, 300, 4, CandidateRule.INTERSECTS, SegmentIndex.GRID);
     }
 }

@@ -288,7 +288,7 @@ public final class TopologyMatcher {
         List<State> out = new ArrayList<>();
         double kappa = Double.isNaN(headingRad) ? 0 : p.headingWeight() * Math.min(1, movedM / HEADING_FULL_WEIGHT_M);
         network.visitSegments(fix.lonDeg() - dLon, fix.latDeg() - dLat, fix.lonDeg() + dLon, fix.latDeg() + dLat,
-                stp.useIndex(), e -> {
+                stp.index(), e -> {
                     double ax = f.x(e.first().lonDeg());
                     double ay = f.y(e.first().latDeg());
                     double bx = f.x(e.second().lonDeg());

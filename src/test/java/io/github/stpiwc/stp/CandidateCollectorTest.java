@@ -8,8 +8,9 @@ import io.github.stpiwc.Plane;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.network.SegmentIndex;
 import java.util.HashSet;
-import java.util.Set;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 
 /** Candidate collection of spec section 5. */
@@ -20,7 +21,7 @@ class CandidateCollectorTest {
         return StpWindow.between(fix(0, 0, 0, 0, 0), fix(1, 1, 0, 0, 0), p);
     }
 
-    private static StpParameters withGrowth(int growIfEmpty, CandidateRule rule, boolean index) {
+    private static StpParameters withGrowth(int growIfEmpty, CandidateRule rule, SegmentIndex index) {
         return new StpParameters(5, 5, 300, growIfEmpty, rule, index);
     }
 
@@ -28,7 +29,7 @@ class CandidateCollectorTest {
     void emptyWindowGrowsUntilASegmentIsFound() {
         // a road 50 m north: half-sides 5, 10, 20, 40 miss it, 80 (the 4th doubling) finds it
         RoadNetwork n = new Plane().node(1, -100, 50).node(2, 100, 50).way(1, Oneway.NO, 1, 2).network();
-        StpParameters p = withGrowth(4, CandidateRule.INTERSECTS, true);
+        StpParameters p = withGrowth(4, CandidateRule.INTERSECTS, SegmentIndex.GRID);
         Candidates c = new CandidateCollector(n, p).collect(parkedAtOrigin(p));
         assertEquals(1, c.size());
         assertEquals(4, c.window().growths());
@@ -38,7 +39,7 @@ class CandidateCollectorTest {
     @Test
     void emptyWindowGivesUpAfterTheAllowedDoublings() {
         RoadNetwork n = new Plane().node(1, -100, 50).node(2, 100, 50).way(1, Oneway.NO, 1, 2).network();
-        StpParameters p = withGrowth(3, CandidateRule.INTERSECTS, true);
+        StpParameters p = withGrowth(3, CandidateRule.INTERSECTS, SegmentIndex.GRID);
         Candidates c = new CandidateCollector(n, p).collect(parkedAtOrigin(p));
         assertTrue(c.isEmpty());
         assertEquals(3, c.window().growths());
@@ -47,7 +48,7 @@ class CandidateCollectorTest {
     @Test
     void zeroGrowthIsTheThesisBehaviour() {
         RoadNetwork n = new Plane().node(1, -100, 50).node(2, 100, 50).way(1, Oneway.NO, 1, 2).network();
-        StpParameters p = withGrowth(0, CandidateRule.INTERSECTS, true);
+        StpParameters p = withGrowth(0, CandidateRule.INTERSECTS, SegmentIndex.GRID);
         assertTrue(new CandidateCollector(n, p).collect(parkedAtOrigin(p)).isEmpty());
     }
 
@@ -55,8 +56,8 @@ class CandidateCollectorTest {
     void segmentCrossingTheWindowIsACandidateOnlyWhenIntersecting() {
         // a long road through the window with both ends far outside it
         RoadNetwork n = new Plane().node(1, -500, 1).node(2, 500, 1).way(1, Oneway.NO, 1, 2).network();
-        StpParameters intersects = withGrowth(0, CandidateRule.INTERSECTS, true);
-        StpParameters endpoints = withGrowth(0, CandidateRule.ENDPOINTS, true);
+        StpParameters intersects = withGrowth(0, CandidateRule.INTERSECTS, SegmentIndex.GRID);
+        StpParameters endpoints = withGrowth(0, CandidateRule.ENDPOINTS, SegmentIndex.GRID);
         assertEquals(1, new CandidateCollector(n, intersects).collect(parkedAtOrigin(intersects)).size());
         assertTrue(new CandidateCollector(n, endpoints).collect(parkedAtOrigin(endpoints)).isEmpty());
     }
@@ -65,7 +66,7 @@ class CandidateCollectorTest {
     void segmentWhoseBoxMeetsTheWindowButNotItselfIsNoCandidate() {
         // a diagonal segment passing outside the window's corner
         RoadNetwork n = new Plane().node(1, 0, 12).node(2, 12, 0).way(1, Oneway.NO, 1, 2).network();
-        StpParameters p = withGrowth(0, CandidateRule.INTERSECTS, true);
+        StpParameters p = withGrowth(0, CandidateRule.INTERSECTS, SegmentIndex.GRID);
         assertTrue(new CandidateCollector(n, p).collect(parkedAtOrigin(p)).isEmpty());
     }
 
@@ -79,12 +80,15 @@ class CandidateCollectorTest {
             id += 2;
         }
         RoadNetwork n = plane.network();
-        StpParameters indexed = withGrowth(0, CandidateRule.INTERSECTS, true);
-        StpParameters scan = withGrowth(0, CandidateRule.INTERSECTS, false);
-        StpWindow w = StpWindow.between(fix(0, 0, -20, -3, 8), fix(1, 2, 5, 4, 8), indexed);
-        Set<RoadEdge> a = new HashSet<>(new CandidateCollector(n, indexed).collect(w).segments());
-        Set<RoadEdge> b = new HashSet<>(new CandidateCollector(n, scan).collect(w).segments());
-        assertTrue(a.size() > 2);
-        assertEquals(b, a);
+        StpParameters scan = withGrowth(0, CandidateRule.INTERSECTS, SegmentIndex.NONE);
+        StpWindow w = StpWindow.between(fix(0, 0, -20, -3, 8), fix(1, 2, 5, 4, 8), scan);
+        List<RoadEdge> all = new CandidateCollector(n, scan).collect(w).segments();
+        assertTrue(all.size() > 2);
+        for (SegmentIndex index : new SegmentIndex[] {SegmentIndex.GRID, SegmentIndex.STRTREE}) {
+            List<RoadEdge> found = new CandidateCollector(n, withGrowth(0, CandidateRule.INTERSECTS, index))
+                    .collect(w).segments();
+            assertEquals(new HashSet<>(all), new HashSet<>(found), index.name());
+            assertEquals(all.size(), found.size(), "each segment once with " + index);
+        }
     }
 }
