@@ -1,13 +1,20 @@
 package io.github.stpiwc;
 
 import java.nio.file.Path;
+import java.util.Locale;
 
 /**
  * Bad input: a file that cannot be read as what it should be. The message is one line naming the
  * file, the line (and column, for XML) where known, and the problem, as
- * {@code file:line:column: problem}.
+ * {@code file:line:column: problem}. Line breaks and other control characters in the problem are
+ * escaped, so a value quoted from the file can never spread the message over several lines.
  */
 public final class InputException extends RuntimeException {
+
+    /** Longest value from the file that {@link #excerpt} quotes whole [characters]. */
+    private static final int EXCERPT_CHARS = 40;
+    /** Longest problem kept in the message [characters]. */
+    private static final int PROBLEM_CHARS = 1000;
 
     private final transient Path file;
     private final long line;
@@ -21,17 +28,52 @@ public final class InputException extends RuntimeException {
      * @param problem what is wrong, and what to change where that is clear
      */
     public InputException(Path file, long line, long column, String problem) {
-        super(format(file, line, column, problem));
+        super(format(file, line, column, oneLine(problem)));
         this.file = file;
         this.line = line;
         this.column = column;
-        this.problem = problem;
+        this.problem = oneLine(problem);
     }
 
     /** The same, caused by a lower-level failure (kept for debugging, never printed by the CLI). */
     public InputException(Path file, long line, long column, String problem, Throwable cause) {
         this(file, line, column, problem);
         initCause(cause);
+    }
+
+    /**
+     * A value from the file as a message quotes it: in single quotes, control characters escaped,
+     * cut after {@value #EXCERPT_CHARS} characters.
+     */
+    public static String excerpt(String value) {
+        String v = String.valueOf(value);
+        return "'" + oneLine(v.length() > EXCERPT_CHARS ? v.substring(0, EXCERPT_CHARS) + "..." : v) + "'";
+    }
+
+    /** The text with line breaks, tabs and other control characters escaped, cut after {@value #PROBLEM_CHARS}. */
+    static String oneLine(String text) {
+        String t = String.valueOf(text);
+        StringBuilder sb = new StringBuilder(Math.min(t.length(), PROBLEM_CHARS) + 8);
+        for (int i = 0; i < t.length(); i++) {
+            if (sb.length() >= PROBLEM_CHARS) {
+                sb.append("...");
+                break;
+            }
+            char c = t.charAt(i);
+            switch (c) {
+                case '\n' -> sb.append("\\n");
+                case '\r' -> sb.append("\\r");
+                case '\t' -> sb.append("\\t");
+                default -> {
+                    if (Character.isISOControl(c) || c == '\u2028' || c == '\u2029') {
+                        sb.append(String.format(Locale.ROOT, "\\u%04x", (int) c));
+                    } else {
+                        sb.append(c);
+                    }
+                }
+            }
+        }
+        return sb.toString();
     }
 
     private static String format(Path file, long line, long column, String problem) {
@@ -57,6 +99,7 @@ public final class InputException extends RuntimeException {
         return column;
     }
 
+    /** The problem, as one line. */
     public String problem() {
         return problem;
     }

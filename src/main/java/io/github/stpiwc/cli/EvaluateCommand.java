@@ -108,6 +108,7 @@ final class EvaluateCommand implements Callable<Integer> {
             for (Track t : tracks) {
                 RoadNetwork network = reader.read(t.osm);
                 Trajectory trip = new TripReader(tripOptions).read(t.trip);
+                MatchCommand.requireMatchable(trip);
                 GroundTruth truth = GroundTruth.read(t.truth);
                 reports.add(evaluator.evaluate(t.name, network, trip, truth, variants, !noNearest));
                 if (bar != null) {

@@ -67,10 +67,10 @@ final class MatchCommand implements Callable<Integer> {
         var tripOptions = matching.tripOptions();
         var profile = matching.roadProfile();
         try (OutputDirectory dir = OutputDirectory.open(out, LocalDateTime.now())) {
-            OsmReader reader = new OsmReader(profile);
-            RoadNetwork network = reader.read(osm);
             Trajectory t = new TripReader(tripOptions).read(trip);
             requireMatchable(t);
+            OsmReader reader = new OsmReader(profile);
+            RoadNetwork network = reader.read(osm);
             Map<Variant, MatchResult> results = new TripMatcher(network, options).match(t, variants);
             int files = 0;
             if (!noGpx) {
@@ -87,8 +87,8 @@ final class MatchCommand implements Callable<Integer> {
             dir.commit();
             OsmLoadReport load = reader.lastReport();
             stdout.printf(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways kept, %d cut at "
-                            + "missing nodes)%n", osm, load.segments(), load.roadNodes(), profile.cliName(),
-                    load.waysKept(), load.waysSeen(), load.waysCut());
+                            + "missing nodes, %d without two known nodes)%n", osm, load.segments(), load.roadNodes(),
+                    profile.cliName(), load.waysKept(), load.waysSeen(), load.waysCut(), load.waysWithoutNodes());
             stdout.printf(Locale.ROOT, "trip %s: %d points%s%n", trip, t.size(),
                     t.skippedRows() > 0 ? ", " + t.skippedRows() + " bad rows skipped" : "");
             for (MatchResult r : results.values()) {
@@ -101,9 +101,11 @@ final class MatchCommand implements Callable<Integer> {
         }
     }
 
+    /** Refuses a trip of fewer than three fixes, naming how many rows were skipped as bad. */
     static void requireMatchable(Trajectory t) {
         if (t.size() < 3) {
             throw new NothingToMatchException(t.source() + ": " + t.size() + " point" + (t.size() == 1 ? "" : "s")
+                    + (t.skippedRows() > 0 ? " (" + t.skippedRows() + " bad rows skipped)" : "")
                     + ": nothing to match (STP-IWC needs at least 3: the window of two fixes matches the third)");
         }
     }

@@ -3,8 +3,10 @@ package io.github.stpiwc.gpx;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.AccessDeniedException;
+import java.nio.file.DirectoryNotEmptyException;
 import java.nio.file.DirectoryStream;
 import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
@@ -85,7 +87,16 @@ public final class OutputDirectory implements AutoCloseable {
     }
 
     private static String reason(IOException e) {
-        return e instanceof AccessDeniedException ? "permission denied" : String.valueOf(e.getMessage());
+        if (e instanceof AccessDeniedException) {
+            return "permission denied";
+        }
+        if (e instanceof DirectoryNotEmptyException) {
+            return e.getMessage() + " is a folder that is not empty: move it away";
+        }
+        if (e instanceof FileSystemException f && f.getReason() != null) {
+            return f.getFile() + ": " + f.getReason();
+        }
+        return String.valueOf(e.getMessage());
     }
 
     /** The run stamp that prefixes this run's file names. */
@@ -108,18 +119,33 @@ public final class OutputDirectory implements AutoCloseable {
         return p;
     }
 
-    /** Moves every staged file into place and removes the staging folder. */
+    /**
+     * Moves every staged file into place and removes the staging folder. When a move fails, the
+     * files already moved are taken back, so the folder holds all of the run's files or none.
+     */
     public void commit() {
+        if (done) {
+            throw new IllegalStateException("already committed or aborted");
+        }
+        List<Path> moved = new ArrayList<>();
         try {
             for (Path p : staged) {
-                Files.move(p, dir.resolve(p.getFileName()), StandardCopyOption.REPLACE_EXISTING,
-                        StandardCopyOption.ATOMIC_MOVE);
+                Path target = dir.resolve(p.getFileName());
+                Files.move(p, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+                moved.add(target);
             }
-            Files.delete(staging);
-            done = true;
         } catch (IOException e) {
+            for (Path target : moved) {
+                try {
+                    Files.move(target, staging.resolve(target.getFileName()), StandardCopyOption.ATOMIC_MOVE);
+                } catch (IOException ignored) {
+                    // the staging folder is ours; close() removes what is in it
+                }
+            }
             throw new OutputException(dir + ": cannot move the output into place (" + reason(e) + ")");
         }
+        done = true;
+        deleteQuietly(staging);
     }
 
     /** Removes the staging folder and everything in it, unless committed. */

@@ -6,6 +6,8 @@ import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNode;
 import java.io.BufferedInputStream;
+import java.io.EOFException;
+import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
@@ -57,9 +59,15 @@ public final class OsmReader {
     public RoadNetwork read(Path file) {
         Handler handler = new Handler(file);
         long size;
+        boolean gzip = false;
         try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
             size = Files.size(file);
-            InputStream in = maybeGunzip(file, raw);
+            if (size == 0) {
+                throw new InputException(file, 1, 0, "empty file: expected OSM XML (<osm> with <node> and <way>)");
+            }
+            gzip = isGzip(file, raw);
+            InputStream in = gzip ? new BufferedInputStream(new TruncationAware(new GZIPInputStream(raw, 1 << 16)),
+                    1 << 16) : raw;
             newSecureParser().parse(in, handler);
         } catch (NoSuchFileException e) {
             throw new InputException(file, 0, 0, "no such file");
@@ -71,24 +79,52 @@ public final class OsmReader {
         } catch (SAXException e) {
             throw new InputException(file, 0, 0, "not OSM XML: " + e.getMessage(), e);
         } catch (IOException e) {
-            throw new InputException(file, handler.line(), 0, "cannot read: " + e.getMessage(), e);
+            throw new InputException(file, handler.line(), 0, (gzip ? "corrupt or truncated gzip data: "
+                    : "cannot read: ") + e.getMessage(), e);
         }
         return handler.build(size);
     }
 
-    private static InputStream maybeGunzip(Path file, InputStream raw) throws IOException {
+    /**
+     * A gzip stream whose early end is an error the XML parser passes on: its {@link EOFException}
+     * would otherwise read as the XML ending early, hiding that the compressed file is cut.
+     */
+    private static final class TruncationAware extends FilterInputStream {
+        TruncationAware(InputStream in) {
+            super(in);
+        }
+
+        @Override
+        public int read() throws IOException {
+            try {
+                return super.read();
+            } catch (EOFException e) {
+                throw new IOException("the compressed data ends early (the file is cut short)", e);
+            }
+        }
+
+        @Override
+        public int read(byte[] b, int off, int len) throws IOException {
+            try {
+                return super.read(b, off, len);
+            } catch (EOFException e) {
+                throw new IOException("the compressed data ends early (the file is cut short)", e);
+            }
+        }
+    }
+
+    /** Whether the stream starts with gzip's magic bytes; a {@code .gz} file that does not is refused. */
+    private static boolean isGzip(Path file, InputStream raw) throws IOException {
         raw.mark(2);
         int b0 = raw.read();
         int b1 = raw.read();
         raw.reset();
         boolean gzipMagic = b0 == 0x1f && b1 == 0x8b;
-        if (file.getFileName().toString().endsWith(".gz")) {
-            if (!gzipMagic) {
-                throw new InputException(file, 0, 0, "named .gz but not gzip-compressed");
-            }
-            return new BufferedInputStream(new GZIPInputStream(raw, 1 << 16), 1 << 16);
+        if (!gzipMagic && file.getFileName().toString().endsWith(".gz")) {
+            throw new InputException(file, 0, 0, "named .gz but not gzip-compressed (rename it to .osm if it is "
+                    + "plain XML)");
         }
-        return gzipMagic ? new BufferedInputStream(new GZIPInputStream(raw, 1 << 16), 1 << 16) : raw;
+        return gzipMagic;
     }
 
     /** A SAX parser that refuses DOCTYPE declarations and never fetches external resources. */
@@ -112,14 +148,17 @@ public final class OsmReader {
         }
     }
 
-    /** Rewords the parser's message where ours says more. */
-    static String describe(String saxMessage) {
+    /** The XML parser's message reworded where ours says more (also for GPX trips). */
+    public static String describe(String saxMessage) {
         String m = saxMessage == null ? "malformed XML" : saxMessage;
         if (m.contains("DOCTYPE")) {
             return "DOCTYPE declarations are refused (they allow external entities and entity expansion)";
         }
         if (m.contains("Premature end of file") || m.contains("must start and end within the same entity")) {
             return "truncated XML: the file ends inside an element";
+        }
+        if (m.contains("Invalid byte") && m.contains("UTF-8")) {
+            return "not UTF-8 text (" + m + "): re-save the file as UTF-8 or declare its encoding in <?xml ...?>";
         }
         if (m.contains("Content is not allowed in prolog")) {
             return "not XML: " + m;
@@ -128,7 +167,8 @@ public final class OsmReader {
     }
 
     /** A kept way, until the nodes are all known. */
-    private record KeptWay(long id, long[] refs, String highway, String name, Oneway oneway) {
+    private record KeptWay(long id, long[] refs, String highway, String name, Oneway oneway, long line,
+                           long column) {
     }
 
     private final class Handler extends DefaultHandler {
@@ -146,6 +186,8 @@ public final class OsmReader {
 
         private boolean inWay;
         private long wayId;
+        private long wayLine;
+        private long wayColumn;
         private long[] refs = new long[64];
         private int refCount;
         private String highway;
@@ -180,7 +222,7 @@ public final class OsmReader {
             try {
                 return Long.parseLong(v);
             } catch (NumberFormatException e) {
-                throw fail("<" + element + "> id is not a whole number: '" + v + "'");
+                throw fail("<" + element + "> id is not a whole number: " + InputException.excerpt(v));
             }
         }
 
@@ -193,10 +235,13 @@ public final class OsmReader {
             try {
                 d = Double.parseDouble(v);
             } catch (NumberFormatException e) {
-                throw fail("<node> " + key + " is not a number: '" + v + "'");
+                throw fail("<node> " + key + " is not a number: " + InputException.excerpt(v));
+            }
+            if (Double.isNaN(d) || Double.isInfinite(d)) {
+                throw fail("<node> " + key + " is " + InputException.excerpt(v) + ", not a finite number");
             }
             if (!(d >= -limit && d <= limit)) {
-                throw fail("<node> " + key + " " + v + " is outside [-" + (int) limit + ", " + (int) limit + "]");
+                throw fail("<node> " + key + " " + d + " is outside [-" + (int) limit + ", " + (int) limit + "]");
             }
             return d;
         }
@@ -223,6 +268,8 @@ public final class OsmReader {
                 case "way" -> {
                     inWay = true;
                     wayId = parseId(a, "way");
+                    wayLine = locator.getLineNumber();
+                    wayColumn = locator.getColumnNumber();
                     refCount = 0;
                     highway = null;
                     name = null;
@@ -243,7 +290,7 @@ public final class OsmReader {
                         try {
                             refs[refCount++] = Long.parseLong(ref);
                         } catch (NumberFormatException e) {
-                            throw fail("<nd> ref is not a whole number: '" + ref + "'");
+                            throw fail("<nd> ref is not a whole number: " + InputException.excerpt(ref));
                         }
                     }
                 }
@@ -275,7 +322,7 @@ public final class OsmReader {
                 inWay = false;
                 if (profile.keeps(highway, area)) {
                     kept.add(new KeptWay(wayId, Arrays.copyOf(refs, refCount), highway,
-                            name == null ? "" : name, onewayOf(highway, onewayTag, junction)));
+                            name == null ? "" : name, onewayOf(highway, onewayTag, junction), wayLine, wayColumn));
                 }
             }
         }
@@ -287,6 +334,7 @@ public final class OsmReader {
             RoadNode[] bySlot = new RoadNode[nodeCount];
             long cut = 0;
             long empty = 0;
+            KeptWay firstEmpty = null;
             for (KeptWay w : kept) {
                 boolean wayCut = false;
                 int before = edges.size();
@@ -311,15 +359,22 @@ public final class OsmReader {
                 }
                 if (edges.size() == before) {
                     empty++;
+                    firstEmpty = firstEmpty == null ? w : firstEmpty;
                 }
             }
             lastReport = new OsmLoadReport(nodeCount, waysSeen, kept.size(), cut, empty, roadNodes.size(),
                     edges.size(), bytes);
             if (edges.isEmpty()) {
-                throw new InputException(file, 0, 0, "no road segment for profile '" + profile.cliName() + "': "
-                        + waysSeen + " ways seen, " + kept.size() + " kept by the profile, " + empty
-                        + " of those without two known nodes"
-                        + (profile == RoadProfile.CAR ? " (try --profile all)" : ""));
+                String problem = "no road segment for profile '" + profile.cliName() + "': " + waysSeen
+                        + " ways seen, " + kept.size() + " kept by the profile, " + empty
+                        + " of those without two known nodes";
+                if (firstEmpty != null) {
+                    throw new InputException(file, firstEmpty.line, firstEmpty.column, problem + " (way "
+                            + firstEmpty.id + " here names " + firstEmpty.refs.length
+                            + " nodes, fewer than two of them in the file: is the extract cut?)");
+                }
+                throw new InputException(file, 0, 0, problem + (profile == RoadProfile.CAR && waysSeen > 0
+                        ? " (try --profile all)" : ""));
             }
             return new RoadNetwork(graph, roadNodes, edges, profile.cliName());
         }

@@ -28,6 +28,9 @@ final class GpxTripReader {
     }
 
     Trajectory read(Path file, byte[] bytes) {
+        if (isBlank(bytes)) {
+            throw new InputException(file, 1, 0, "empty file: expected a GPX document with <trkpt> elements");
+        }
         List<GpsFix> fixes = new ArrayList<>();
         int[] skipped = {0};
         DefaultHandler handler = new DefaultHandler() {
@@ -36,6 +39,7 @@ final class GpxTripReader {
             private double lat;
             private double lon;
             private long line;
+            private long column;
             private String problem;
             private Instant time;
             private double speed;
@@ -57,6 +61,7 @@ final class GpxTripReader {
                 if ("trkpt".equals(local(qName))) {
                     inPoint = true;
                     line = locator.getLineNumber();
+                    column = locator.getColumnNumber();
                     problem = null;
                     time = null;
                     speed = Double.NaN;
@@ -72,13 +77,15 @@ final class GpxTripReader {
                 }
                 try {
                     double d = Double.parseDouble(v.trim());
-                    if (!(d >= -limit && d <= limit)) {
-                        problem = problem == null ? "<trkpt> " + key + " " + v + " is outside [-" + (int) limit
+                    if (Double.isNaN(d) || Double.isInfinite(d)) {
+                        problem = problem == null ? "<trkpt> " + key + " is " + InputException.excerpt(v) + ", not a finite number" : problem;
+                    } else if (!(d >= -limit && d <= limit)) {
+                        problem = problem == null ? "<trkpt> " + key + " " + d + " is outside [-" + (int) limit
                                 + ", " + (int) limit + "]" : problem;
                     }
                     return d;
                 } catch (NumberFormatException e) {
-                    problem = problem == null ? "<trkpt> " + key + " '" + v + "' is not a number" : problem;
+                    problem = problem == null ? "<trkpt> " + key + " " + InputException.excerpt(v) + " is not a number" : problem;
                     return Double.NaN;
                 }
             }
@@ -107,7 +114,7 @@ final class GpxTripReader {
                         try {
                             speed = Double.parseDouble(text.toString().trim());
                         } catch (NumberFormatException e) {
-                            problem = problem == null ? "<speed> '" + text.toString().trim() + "' is not a number"
+                            problem = problem == null ? "<speed> " + InputException.excerpt(text.toString().trim()) + " is not a number"
                                     : problem;
                         }
                     }
@@ -119,7 +126,7 @@ final class GpxTripReader {
                         if (problem != null) {
                             if (!options.skipBadRows()) {
                                 throw new SAXParseException(problem, locator,
-                                        new InputException(file, line, 0, problem + " (or use --skip-bad-rows)"));
+                                        new InputException(file, line, column, problem + " (or use --skip-bad-rows)"));
                             }
                             skipped[0]++;
                         } else {
@@ -139,13 +146,19 @@ final class GpxTripReader {
                 throw ie;
             }
             throw new InputException(file, e.getLineNumber(), e.getColumnNumber(),
-                    "not a GPX file: " + e.getMessage(), e);
+                    "not a GPX file: " + OsmReader.describe(e.getMessage()), e);
         } catch (SAXException | IOException e) {
-            throw new InputException(file, 0, 0, "not a GPX file: " + e.getMessage(), e);
-        }
-        if (fixes.isEmpty()) {
-            throw new InputException(file, 0, 0, "no <trkpt> with a position and a time in the file");
+            throw new InputException(file, 0, 0, "not a GPX file: " + OsmReader.describe(e.getMessage()), e);
         }
         return new Trajectory(file, fixes, skipped[0]);
+    }
+
+    private static boolean isBlank(byte[] bytes) {
+        for (byte b : bytes) {
+            if (b != ' ' && b != '\t' && b != '\r' && b != '\n') {
+                return false;
+            }
+        }
+        return true;
     }
 }

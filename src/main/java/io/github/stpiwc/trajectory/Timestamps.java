@@ -1,5 +1,6 @@
 package io.github.stpiwc.trajectory;
 
+import io.github.stpiwc.InputException;
 import java.math.BigDecimal;
 import java.time.Instant;
 import java.time.LocalDateTime;
@@ -78,7 +79,7 @@ public final class Timestamps {
                 return LocalDateTime.parse(iso).atZone(zone).toInstant();
             }
         } catch (DateTimeParseException | ArithmeticException | NumberFormatException e) {
-            throw new IllegalArgumentException("unreadable timestamp '" + text + "' (expected ISO-8601 such as "
+            throw new IllegalArgumentException("unreadable timestamp " + InputException.excerpt(text) + " (expected ISO-8601 such as "
                     + "2015-01-01T00:00:01Z, epoch seconds, or MATLAB's 01-gen-2015 00:00:01.000)");
         }
     }

@@ -4,7 +4,8 @@ import io.github.stpiwc.InputException;
 import java.io.IOException;
 import java.io.StringReader;
 import java.nio.ByteBuffer;
-import java.nio.charset.CharacterCodingException;
+import java.nio.CharBuffer;
+import java.nio.charset.CoderResult;
 import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -34,7 +35,9 @@ public final class TripReader {
     }
 
     /**
-     * Reads every fix of a trip file, in file order.
+     * Reads every fix of a trip file, in file order. A file that is well formed but holds no fix
+     * (a CSV header only, a GPX without track points) gives an empty trajectory: whether that is
+     * enough to work on is the caller's call.
      *
      * @throws InputException naming the file, line and problem when the file cannot be read as a
      *                        trip
@@ -54,26 +57,31 @@ public final class TripReader {
         return readCsv(file, decodeUtf8(file, bytes));
     }
 
-    /** The text of a UTF-8 file (a BOM is dropped); any other encoding is refused. */
+    /**
+     * The text of a UTF-8 file (a BOM is dropped); any other encoding is refused, naming the line of
+     * the first byte that is not UTF-8.
+     */
     static String decodeUtf8(Path file, byte[] bytes) {
-        try {
-            String text = StandardCharsets.UTF_8.newDecoder()
-                    .onMalformedInput(CodingErrorAction.REPORT)
-                    .onUnmappableCharacter(CodingErrorAction.REPORT)
-                    .decode(ByteBuffer.wrap(bytes)).toString();
-            return text.startsWith("\uFEFF") ? text.substring(1) : text;
-        } catch (CharacterCodingException e) {
+        ByteBuffer in = ByteBuffer.wrap(bytes);
+        CharBuffer out = CharBuffer.allocate(bytes.length);
+        CoderResult result = StandardCharsets.UTF_8.newDecoder()
+                .onMalformedInput(CodingErrorAction.REPORT)
+                .onUnmappableCharacter(CodingErrorAction.REPORT)
+                .decode(in, out, true);
+        if (result.isError()) {
+            int badByte = in.position();
             long line = 1;
-            for (byte b : bytes) {
-                if (b == '\n') {
+            for (int i = 0; i < badByte; i++) {
+                if (bytes[i] == '\n') {
                     line++;
                 }
-                if (b < 0) {
-                    break;
-                }
             }
-            throw new InputException(file, line, 0, "not UTF-8 text (re-save the file as UTF-8)");
+            throw new InputException(file, line, 0, String.format(Locale.ROOT,
+                    "not UTF-8 text (byte 0x%02X; Latin-1 or another encoding?): re-save the file as UTF-8",
+                    bytes[badByte] & 0xff));
         }
+        String text = out.flip().toString();
+        return text.startsWith("\uFEFF") ? text.substring(1) : text;
     }
 
     private Trajectory readCsv(Path file, String text) {
@@ -105,8 +113,9 @@ public final class TripReader {
                         + String.join(", ", parser.getHeaderNames()) + "; delimiter '"
                         + (delimiter == '\t' ? "\\t" : String.valueOf(delimiter)) + "')");
             }
+            LineCounter lines = new LineCounter(text);
             for (CSVRecord r : parser) {
-                long line = parser.getCurrentLineNumber();
+                long line = lines.lineAt(r.getCharacterPosition());
                 try {
                     fixes.add(fixOf(r, fixes.size(), line, latCol, lonCol, timeCol, speedCol));
                 } catch (IllegalArgumentException e) {
@@ -121,11 +130,6 @@ public final class TripReader {
         } catch (IllegalArgumentException | IllegalStateException e) {
             throw new InputException(file, 1, 0, "malformed CSV header: " + e.getMessage(), e);
         }
-        if (fixes.isEmpty()) {
-            throw new InputException(file, 0, 0, skipped > 0
-                    ? "no readable row: all " + skipped + " rows were bad"
-                    : "header only: no GPS fix in the file");
-        }
         return new Trajectory(file, fixes, skipped);
     }
 
@@ -137,10 +141,10 @@ public final class TripReader {
         double lat = number(r.get(latCol), "latitude");
         double lon = number(r.get(lonCol), "longitude");
         if (!(lat >= -90 && lat <= 90)) {
-            throw new IllegalArgumentException("latitude " + r.get(latCol) + " is outside [-90, 90]");
+            throw new IllegalArgumentException("latitude " + lat + " is outside [-90, 90]");
         }
         if (!(lon >= -180 && lon <= 180)) {
-            throw new IllegalArgumentException("longitude " + r.get(lonCol) + " is outside [-180, 180]");
+            throw new IllegalArgumentException("longitude " + lon + " is outside [-180, 180]");
         }
         Instant time = Timestamps.parse(r.get(timeCol), options.zone());
         double speed = Double.NaN;
@@ -157,11 +161,11 @@ public final class TripReader {
         try {
             double d = Double.parseDouble(text);
             if (Double.isNaN(d) || Double.isInfinite(d)) {
-                throw new IllegalArgumentException(what + " is " + text + ", not a finite number");
+                throw new IllegalArgumentException(what + " is " + InputException.excerpt(text) + ", not a finite number");
             }
             return d;
         } catch (NumberFormatException e) {
-            throw new IllegalArgumentException(what + " '" + text + "' is not a number"
+            throw new IllegalArgumentException(what + " " + InputException.excerpt(text) + " is not a number"
                     + (text.contains(",") ? " (use '.' as the decimal separator)" : ""));
         }
     }
@@ -176,6 +180,27 @@ public final class TripReader {
             }
         }
         return -1;
+    }
+
+    /** The 1-based line of a character offset, for offsets asked in increasing order. */
+    private static final class LineCounter {
+        private final String text;
+        private int offset;
+        private long line = 1;
+
+        LineCounter(String text) {
+            this.text = text;
+        }
+
+        long lineAt(long charOffset) {
+            int end = (int) Math.min(charOffset, text.length());
+            for (; offset < end; offset++) {
+                if (text.charAt(offset) == '\n') {
+                    line++;
+                }
+            }
+            return line;
+        }
     }
 
     /** The delimiter that splits the header into the most fields: {@code ;}, tab or {@code ,}. */

@@ -1,0 +1,119 @@
+package io.github.stpiwc.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.stpiwc.Fixtures;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+
+/**
+ * Trips that are odd but readable: the run goes on, and the summary says what was skipped or left
+ * unmatched and why.
+ */
+class MatchSummaryCliTest {
+
+    private static final List<String> VARIANTS = List.of("S0:", "GV:", "AV:", "iwc:");
+
+    @TempDir
+    Path out;
+
+    private CliRun match(String fixture, String... more) {
+        String[] base = {"match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", Fixtures.trip(fixture).toString(),
+            "--out", out.toString()};
+        String[] args = new String[base.length + more.length];
+        System.arraycopy(base, 0, args, 0, base.length);
+        System.arraycopy(more, 0, args, base.length, more.length);
+        CliRun run = CliRun.of(args);
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertEquals("", run.err());
+        return run;
+    }
+
+    private static String summaryOf(CliRun run, String variant) {
+        return run.out().lines().filter(l -> l.startsWith(variant)).findFirst()
+                .orElseThrow(() -> new AssertionError("no summary line for " + variant + " in " + run.out()));
+    }
+
+    /** Status of each point of variant S0 in matches.csv, by trip index. */
+    private Map<Integer, String> statusByIndex() throws IOException {
+        Map<Integer, String> status = new TreeMap<>();
+        for (String row : Files.readAllLines(out.resolve("matches.csv")).stream().skip(1).toList()) {
+            String[] f = row.split(",", -1);
+            if (f[4].equals("S0")) {
+                status.put(Integer.parseInt(f[0]), f[f.length - 1]);
+            }
+        }
+        return status;
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"text_in_latitude.csv", "text_in_lat.gpx"})
+    void skipBadRowsSkipsTheRowAndReportsTheCount(String fixture) {
+        CliRun run = match(fixture, "--skip-bad-rows");
+        assertTrue(run.out().contains("trip " + Fixtures.trip(fixture) + ": 5 points, 1 bad rows skipped"), run.out());
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"backwards_timestamps.csv", "repeated_timestamps.csv", "backwards_time.gpx",
+        "repeated_time.gpx"})
+    void timeNotIncreasingSkipsThatPairAndTheSummarySaysSo(String fixture) throws IOException {
+        CliRun run = match(fixture);
+        for (String v : VARIANTS) {
+            assertTrue(summaryOf(run, v).contains("8 points, 7 matched, 1 unmatched (0 no candidate, 1 time not "
+                    + "increasing)"), run.out());
+        }
+        // fixes 4 and 5 (from 0) are out of time order: the window they span is that of point 6
+        Map<Integer, String> status = statusByIndex();
+        assertEquals("time_not_increasing", status.get(6));
+        assertEquals(7, status.values().stream().filter("matched"::equals).count(), status.toString());
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"parked_car.csv", "parked_car.gpx"})
+    void allPointsIdenticalMatchesWithoutCrashOrNan(String fixture) throws IOException {
+        CliRun run = match(fixture);
+        for (String v : VARIANTS) {
+            assertTrue(summaryOf(run, v).contains(" 6 points, 6 matched, 0 unmatched,"), run.out());
+        }
+        String table = Files.readString(out.resolve("matches.csv"));
+        assertFalse(table.contains("NaN") || table.contains("Infinity"), table);
+        for (String gpx : CliRun.filesIn(out, ".gpx")) {
+            String text = Files.readString(out.resolve(gpx));
+            assertFalse(text.contains("NaN") || text.contains("Infinity"), gpx + ": " + text);
+        }
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"far_from_roads.csv", "far_from_roads.gpx"})
+    void pointsFarFromEveryRoadAreReportedUnmatchedAndTheRunGoesOn(String fixture) throws IOException {
+        CliRun run = match(fixture);
+        for (String v : VARIANTS) {
+            assertTrue(summaryOf(run, v).contains("9 points, 6 matched, 3 unmatched (3 no candidate, 0 time not "
+                    + "increasing)"), run.out());
+        }
+        // fixes 3..6 are some 18 km from the nearest road: the windows of points 5, 6 and 7 lie wholly among them
+        Map<Integer, String> status = statusByIndex();
+        for (int i = 2; i <= 10; i++) {
+            assertEquals(i >= 5 && i <= 7 ? "no_candidate" : "matched", status.get(i), "point " + i);
+        }
+    }
+
+    @Test
+    void zeroPointsAfterSkippingEveryRowIsNothingToMatch(@TempDir Path dir) throws IOException {
+        Path trip = dir.resolve("all_rows_bad.csv");
+        Files.writeString(trip, "timestamp,latitude,longitude\nx,1,2\ny,3,4\n");
+        CliRun.of("match", "--trip", trip.toString(), "--out", out.resolve("o").toString(), "--skip-bad-rows")
+                .assertFailed(ExitCodes.NOTHING_TO_MATCH, trip, "", "0 points (2 bad rows skipped): nothing to match");
+        CliRun.assertNothingIn(out.resolve("o"));
+    }
+}
