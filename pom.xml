@@ -21,7 +21,24 @@
     <jackson.version>2.23.0</jackson.version>
     <progressbar.version>0.10.2</progressbar.version>
     <junit.version>5.14.2</junit.version>
+    <jazzer.version>0.30.0</jazzer.version>
+    <!-- Jazzer's sanitizer hooks cost seconds to install: off for the seed-only runs of mvn test,
+         on for fuzzing with -Djazzer.hooks=true (README.md, Fuzzing) -->
+    <jazzer.hooks>false</jazzer.hooks>
   </properties>
+
+  <dependencyManagement>
+    <dependencies>
+      <!-- one JUnit Platform version for JUnit and jazzer-junit (which asks for an older one) -->
+      <dependency>
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <dependencies>
     <dependency>
@@ -60,6 +77,12 @@
       <version>${junit.version}</version>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <version>${jazzer.version}</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
@@ -78,6 +101,11 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
+        <configuration>
+          <systemPropertyVariables>
+            <jazzer.hooks>${jazzer.hooks}</jazzer.hooks>
+          </systemPropertyVariables>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -21,7 +21,8 @@ class InputExceptionTest {
     @Test
     void lineBreaksQuotedFromTheFileAreEscaped() {
         // a quoted CSV field may hold line breaks: found by fuzzing the trip reader
-        InputException e = new InputException(FILE, 3, 0, "unreadable timestamp " + InputException.excerpt("1\r\n2\u0000"));
+        String value = InputException.excerpt("1\r\n2\u0000");
+        InputException e = new InputException(FILE, 3, 0, "unreadable timestamp " + value);
         assertEquals("trip.csv:3: unreadable timestamp '1\\r\\n2\\u0000'", e.getMessage());
         assertEquals(1, e.getMessage().lines().count());
     }

@@ -70,22 +70,26 @@ final class GpxTripReader {
                 }
             }
 
+            /** Keeps the first problem of the point. */
+            private void note(String p) {
+                problem = problem == null ? p : problem;
+            }
+
             private double coordinate(String v, String key, double limit) {
                 if (v == null) {
-                    problem = problem == null ? "<trkpt> without " + key : problem;
+                    note("<trkpt> without " + key);
                     return Double.NaN;
                 }
                 try {
                     double d = Double.parseDouble(v.trim());
                     if (Double.isNaN(d) || Double.isInfinite(d)) {
-                        problem = problem == null ? "<trkpt> " + key + " is " + InputException.excerpt(v) + ", not a finite number" : problem;
+                        note("<trkpt> " + key + " is " + InputException.excerpt(v) + ", not a finite number");
                     } else if (!(d >= -limit && d <= limit)) {
-                        problem = problem == null ? "<trkpt> " + key + " " + d + " is outside [-" + (int) limit
-                                + ", " + (int) limit + "]" : problem;
+                        note("<trkpt> " + key + " " + d + " is outside [-" + (int) limit + ", " + (int) limit + "]");
                     }
                     return d;
                 } catch (NumberFormatException e) {
-                    problem = problem == null ? "<trkpt> " + key + " " + InputException.excerpt(v) + " is not a number" : problem;
+                    note("<trkpt> " + key + " " + InputException.excerpt(v) + " is not a number");
                     return Double.NaN;
                 }
             }
@@ -107,15 +111,14 @@ final class GpxTripReader {
                         try {
                             time = Timestamps.parse(text.toString(), options.zone());
                         } catch (IllegalArgumentException e) {
-                            problem = problem == null ? e.getMessage() : problem;
+                            note(e.getMessage());
                         }
                     }
                     case "speed" -> {
                         try {
                             speed = Double.parseDouble(text.toString().trim());
                         } catch (NumberFormatException e) {
-                            problem = problem == null ? "<speed> " + InputException.excerpt(text.toString().trim()) + " is not a number"
-                                    : problem;
+                            note("<speed> " + InputException.excerpt(text.toString().trim()) + " is not a number");
                         }
                     }
                     case "trkpt" -> {

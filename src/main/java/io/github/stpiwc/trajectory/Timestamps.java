@@ -2,6 +2,7 @@ package io.github.stpiwc.trajectory;
 
 import io.github.stpiwc.InputException;
 import java.math.BigDecimal;
+import java.time.DateTimeException;
 import java.time.Instant;
 import java.time.LocalDateTime;
 import java.time.OffsetDateTime;
@@ -78,9 +79,11 @@ public final class Timestamps {
             } catch (DateTimeParseException e) {
                 return LocalDateTime.parse(iso).atZone(zone).toInstant();
             }
-        } catch (DateTimeParseException | ArithmeticException | NumberFormatException e) {
-            throw new IllegalArgumentException("unreadable timestamp " + InputException.excerpt(text) + " (expected ISO-8601 such as "
-                    + "2015-01-01T00:00:01Z, epoch seconds, or MATLAB's 01-gen-2015 00:00:01.000)");
+        } catch (DateTimeException | ArithmeticException | NumberFormatException e) {
+            // DateTimeException: parsed, but beyond the instants Java can hold (found by fuzzing)
+            throw new IllegalArgumentException("unreadable timestamp " + InputException.excerpt(text)
+                    + " (expected ISO-8601 such as 2015-01-01T00:00:01Z, epoch seconds, or MATLAB's "
+                    + "01-gen-2015 00:00:01.000)");
         }
     }
 }

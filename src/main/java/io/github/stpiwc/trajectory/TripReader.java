@@ -161,7 +161,8 @@ public final class TripReader {
         try {
             double d = Double.parseDouble(text);
             if (Double.isNaN(d) || Double.isInfinite(d)) {
-                throw new IllegalArgumentException(what + " is " + InputException.excerpt(text) + ", not a finite number");
+                throw new IllegalArgumentException(what + " is " + InputException.excerpt(text)
+                        + ", not a finite number");
             }
             return d;
         } catch (NumberFormatException e) {

@@ -20,7 +20,8 @@ import org.junit.jupiter.api.io.TempDir;
 /** The output folder: created when missing, refused early when it cannot be written, never clobbered. */
 class OutputFolderCliTest {
 
-    private static final Pattern WROTE = Pattern.compile("wrote (\\d+) GPX files and matches.csv to .* \\(run (\\S+)\\)");
+    private static final Pattern WROTE =
+            Pattern.compile("wrote (\\d+) GPX files and matches.csv to .* \\(run (\\S+)\\)");
 
     @TempDir
     Path tmp;

@@ -26,7 +26,8 @@ class AtomicFileTest {
     @Test
     void writeThatFailsHalfwayLeavesNoFileAndNoTemporary() throws IOException {
         Path target = dir.resolve("report.json");
-        OutputException e = assertThrows(OutputException.class, () -> AtomicFile.write(target, AtomicFileTest::failHalfway));
+        OutputException e = assertThrows(OutputException.class,
+                () -> AtomicFile.write(target, AtomicFileTest::failHalfway));
         assertTrue(e.getMessage().contains("report.json") && e.getMessage().contains("disk full"), e.getMessage());
         try (Stream<Path> s = Files.list(dir)) {
             assertEquals(List.of(), s.toList());
