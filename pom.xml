@@ -24,7 +24,24 @@
     <!-- JUnit tags the default test run leaves out; the browser profile runs only the browser tests -->
     <test.excludedGroups>browser</test.excludedGroups>
     <test.groups></test.groups>
+    <jazzer.version>0.30.0</jazzer.version>
+    <!-- Jazzer's sanitizer hooks cost seconds to install: off for the seed-only runs of mvn test,
+         on for fuzzing with -Djazzer.hooks=true (README.md, Fuzzing) -->
+    <jazzer.hooks>false</jazzer.hooks>
   </properties>
+
+  <dependencyManagement>
+    <dependencies>
+      <!-- one JUnit Platform version for JUnit and jazzer-junit (which asks for an older one) -->
+      <dependency>
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <dependencies>
     <dependency>
@@ -63,6 +80,12 @@
       <version>${junit.version}</version>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <version>${jazzer.version}</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
@@ -84,6 +107,9 @@
         <configuration>
           <groups>${test.groups}</groups>
           <excludedGroups>${test.excludedGroups}</excludedGroups>
+          <systemPropertyVariables>
+            <jazzer.hooks>${jazzer.hooks}</jazzer.hooks>
+          </systemPropertyVariables>
         </configuration>
       </plugin>
       <plugin>

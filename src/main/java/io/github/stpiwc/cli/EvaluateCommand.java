@@ -124,6 +124,7 @@ final class EvaluateCommand implements Callable<Integer> {
             for (Track t : tracks) {
                 RoadNetwork network = reader.read(t.osm);
                 Trajectory trip = new TripReader(tripOptions).read(t.trip);
+                MatchCommand.requireMatchable(trip);
                 GroundTruth truth = GroundTruth.read(t.truth);
                 Map<Variant, MatchResult> results = variants.isEmpty() ? Map.of()
                         : new TripMatcher(network, matching.matchOptions()).match(trip, variants);

@@ -34,6 +34,7 @@ public final class RoadNetworkBuilder {
     private ExecutorService writer;
     private Future<?> written;
     private final List<DeferredWay> deferred = new ArrayList<>();
+    private WayOrigin firstWithoutSegment;
     private long waysCut;
     private long waysWithoutSegment;
 
@@ -53,21 +54,49 @@ public final class RoadNetworkBuilder {
      * @param refs    its node ids in way order
      */
     public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long... refs) {
+        return way(wayId, highway, name, oneway, refs, 0, 0);
+    }
+
+    /**
+     * The same, for a way read from a file at the given line and column: where the way yields no
+     * segment, {@link #firstWayWithoutSegment()} names that place.
+     */
+    public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long[] refs, long line,
+                                  long column) {
+        WayOrigin origin = new WayOrigin(wayId, refs.length, line, column);
         for (long ref : refs) {
             if (coordinates.slotOf(ref) < 0) {
                 // perhaps listed later in the file: decided when the network is built
-                deferred.add(new DeferredWay(wayId, highway, name, oneway, refs.clone()));
+                deferred.add(new DeferredWay(highway, name, oneway, refs.clone(), origin));
                 return this;
             }
         }
-        return addWay(wayId, highway, name, oneway, refs);
+        addWay(highway, name, oneway, refs, origin);
+        return this;
+    }
+
+    /**
+     * Where a way came from.
+     *
+     * @param wayId     its OSM id
+     * @param nodeCount the nodes it names
+     * @param line      its line in the file, 0 when not read from one
+     * @param column    its column in the file, 0 when unknown
+     */
+    public record WayOrigin(long wayId, int nodeCount, long line, long column) {
     }
 
     /** A way that referenced a node not yet known. */
-    private record DeferredWay(long wayId, String highway, String name, Oneway oneway, long[] refs) {
+    private record DeferredWay(String highway, String name, Oneway oneway, long[] refs, WayOrigin origin) {
     }
 
-    private RoadNetworkBuilder addWay(long wayId, String highway, String name, Oneway oneway, long... refs) {
+    /** The first way, in the order added, that gave no segment; null when every way gave one. */
+    public WayOrigin firstWayWithoutSegment() {
+        return firstWithoutSegment;
+    }
+
+    private void addWay(String highway, String name, Oneway oneway, long[] refs, WayOrigin origin) {
+        long wayId = origin.wayId();
         boolean cut = false;
         int before = edges.size();
         String sharedHighway = highways.computeIfAbsent(highway, h -> h);
@@ -97,8 +126,10 @@ public final class RoadNetworkBuilder {
         }
         if (edges.size() == before) {
             waysWithoutSegment++;
+            if (firstWithoutSegment == null) {
+                firstWithoutSegment = origin;
+            }
         }
-        return this;
     }
 
     private RoadNode vertex(long osmId, int slot) {
@@ -162,7 +193,7 @@ public final class RoadNetworkBuilder {
     /** The network of the ways added, with its spatial index built. */
     public RoadNetwork build(String profile) {
         for (DeferredWay w : deferred) {
-            addWay(w.wayId, w.highway, w.name, w.oneway, w.refs);
+            addWay(w.highway, w.name, w.oneway, w.refs, w.origin);
         }
         deferred.clear();
         handOver();

@@ -5,6 +5,8 @@ import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNetworkBuilder;
 import java.io.BufferedInputStream;
+import java.io.EOFException;
+import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
@@ -52,9 +54,15 @@ public final class OsmReader {
     public RoadNetwork read(Path file) {
         Handler handler = new Handler(file);
         long size;
+        boolean gzip = false;
         try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
             size = Files.size(file);
-            InputStream in = maybeGunzip(file, raw);
+            if (size == 0) {
+                throw new InputException(file, 1, 0, "empty file: expected OSM XML (<osm> with <node> and <way>)");
+            }
+            gzip = isGzip(file, raw);
+            InputStream in = gzip ? new BufferedInputStream(new TruncationAware(new GZIPInputStream(raw, 1 << 16)),
+                    1 << 16) : raw;
             newSecureParser().parse(in, handler);
         } catch (NoSuchFileException e) {
             throw new InputException(file, 0, 0, "no such file");
@@ -66,24 +74,52 @@ public final class OsmReader {
         } catch (SAXException e) {
             throw new InputException(file, 0, 0, "not OSM XML: " + e.getMessage(), e);
         } catch (IOException e) {
-            throw new InputException(file, handler.line(), 0, "cannot read: " + e.getMessage(), e);
+            throw new InputException(file, handler.line(), 0, (gzip ? "corrupt or truncated gzip data: "
+                    : "cannot read: ") + e.getMessage(), e);
         }
         return handler.build(size);
     }
 
-    private static InputStream maybeGunzip(Path file, InputStream raw) throws IOException {
+    /**
+     * A gzip stream whose early end is an error the XML parser passes on: its {@link EOFException}
+     * would otherwise read as the XML ending early, hiding that the compressed file is cut.
+     */
+    private static final class TruncationAware extends FilterInputStream {
+        TruncationAware(InputStream in) {
+            super(in);
+        }
+
+        @Override
+        public int read() throws IOException {
+            try {
+                return super.read();
+            } catch (EOFException e) {
+                throw new IOException("the compressed data ends early (the file is cut short)", e);
+            }
+        }
+
+        @Override
+        public int read(byte[] b, int off, int len) throws IOException {
+            try {
+                return super.read(b, off, len);
+            } catch (EOFException e) {
+                throw new IOException("the compressed data ends early (the file is cut short)", e);
+            }
+        }
+    }
+
+    /** Whether the stream starts with gzip's magic bytes; a {@code .gz} file that does not is refused. */
+    private static boolean isGzip(Path file, InputStream raw) throws IOException {
         raw.mark(2);
         int b0 = raw.read();
         int b1 = raw.read();
         raw.reset();
         boolean gzipMagic = b0 == 0x1f && b1 == 0x8b;
-        if (file.getFileName().toString().endsWith(".gz")) {
-            if (!gzipMagic) {
-                throw new InputException(file, 0, 0, "named .gz but not gzip-compressed");
-            }
-            return new BufferedInputStream(new GZIPInputStream(raw, 1 << 16), 1 << 16);
+        if (!gzipMagic && file.getFileName().toString().endsWith(".gz")) {
+            throw new InputException(file, 0, 0, "named .gz but not gzip-compressed (rename it to .osm if it is "
+                    + "plain XML)");
         }
-        return gzipMagic ? new BufferedInputStream(new GZIPInputStream(raw, 1 << 16), 1 << 16) : raw;
+        return gzipMagic;
     }
 
     /** A SAX parser that refuses DOCTYPE declarations and never fetches external resources. */
@@ -107,14 +143,17 @@ public final class OsmReader {
         }
     }
 
-    /** Rewords the parser's message where ours says more. */
-    static String describe(String saxMessage) {
+    /** The XML parser's message reworded where ours says more (also for GPX trips). */
+    public static String describe(String saxMessage) {
         String m = saxMessage == null ? "malformed XML" : saxMessage;
         if (m.contains("DOCTYPE")) {
             return "DOCTYPE declarations are refused (they allow external entities and entity expansion)";
         }
         if (m.contains("Premature end of file") || m.contains("must start and end within the same entity")) {
             return "truncated XML: the file ends inside an element";
+        }
+        if (m.contains("Invalid byte") && m.contains("UTF-8")) {
+            return "not UTF-8 text (" + m + "): re-save the file as UTF-8 or declare its encoding in <?xml ...?>";
         }
         if (m.contains("Content is not allowed in prolog")) {
             return "not XML: " + m;
@@ -131,6 +170,8 @@ public final class OsmReader {
 
         private long waysSeen;
         private long waysKept;
+        private long wayLine;
+        private long wayColumn;
 
         private boolean inWay;
         private long wayId;
@@ -168,7 +209,7 @@ public final class OsmReader {
             try {
                 return Long.parseLong(v);
             } catch (NumberFormatException e) {
-                throw fail("<" + element + "> id is not a whole number: '" + v + "'");
+                throw fail("<" + element + "> id is not a whole number: " + InputException.excerpt(v));
             }
         }
 
@@ -181,10 +222,13 @@ public final class OsmReader {
             try {
                 d = Double.parseDouble(v);
             } catch (NumberFormatException e) {
-                throw fail("<node> " + key + " is not a number: '" + v + "'");
+                throw fail("<node> " + key + " is not a number: " + InputException.excerpt(v));
+            }
+            if (Double.isNaN(d) || Double.isInfinite(d)) {
+                throw fail("<node> " + key + " is " + InputException.excerpt(v) + ", not a finite number");
             }
             if (!(d >= -limit && d <= limit)) {
-                throw fail("<node> " + key + " " + v + " is outside [-" + (int) limit + ", " + (int) limit + "]");
+                throw fail("<node> " + key + " " + d + " is outside [-" + (int) limit + ", " + (int) limit + "]");
             }
             return d;
         }
@@ -201,6 +245,8 @@ public final class OsmReader {
                 }
                 case "way" -> {
                     inWay = true;
+                    wayLine = locator.getLineNumber();
+                    wayColumn = locator.getColumnNumber();
                     wayId = parseId(a, "way");
                     refCount = 0;
                     highway = null;
@@ -222,7 +268,7 @@ public final class OsmReader {
                         try {
                             refs[refCount++] = Long.parseLong(ref);
                         } catch (NumberFormatException e) {
-                            throw fail("<nd> ref is not a whole number: '" + ref + "'");
+                            throw fail("<nd> ref is not a whole number: " + InputException.excerpt(ref));
                         }
                     }
                 }
@@ -255,7 +301,7 @@ public final class OsmReader {
                 if (profile.keeps(highway, area)) {
                     waysKept++;
                     builder.way(wayId, highway, name == null ? "" : name, onewayOf(highway, onewayTag, junction),
-                            Arrays.copyOf(refs, refCount));
+                            Arrays.copyOf(refs, refCount), wayLine, wayColumn);
                 }
             }
         }
@@ -266,10 +312,17 @@ public final class OsmReader {
             lastReport = new OsmLoadReport(nodeCount, waysSeen, waysKept, builder.waysCut(), empty,
                     builder.nodeCount(), builder.segmentCount(), bytes);
             if (builder.segmentCount() == 0) {
-                throw new InputException(file, 0, 0, "no road segment for profile '" + profile.cliName() + "': "
-                        + waysSeen + " ways seen, " + waysKept + " kept by the profile, " + empty
-                        + " of those without two known nodes"
-                        + (profile == RoadProfile.CAR ? " (try --profile all)" : ""));
+                String problem = "no road segment for profile '" + profile.cliName() + "': " + waysSeen
+                        + " ways seen, " + waysKept + " kept by the profile, " + empty
+                        + " of those without two known nodes";
+                RoadNetworkBuilder.WayOrigin first = builder.firstWayWithoutSegment();
+                if (first != null) {
+                    throw new InputException(file, first.line(), first.column(), problem + " (way "
+                            + first.wayId() + " here names " + first.nodeCount()
+                            + " nodes, fewer than two of them in the file: is the extract cut?)");
+                }
+                throw new InputException(file, 0, 0, problem + (profile == RoadProfile.CAR && waysSeen > 0
+                        ? " (try --profile all)" : ""));
             }
             return network;
         }
