@@ -75,8 +75,8 @@ final class BenchCommand implements Callable<Integer> {
                 new ArrayList<>(matching.variantSet()),
                 new MatchBenchmark.Settings(loadRuns, warmup, passes, fullScanPoints));
         PrintWriter out = spec.commandLine().getOut();
-        out.printf(Locale.ROOT, "map %s: %.1f MB, %d segments; trip %s: %d points%n", osm, f.mapBytes() / 1e6,
-                f.segments(), trip, f.points());
+        out.printf(Locale.ROOT, "map %s: %.1f MB, %d segments; trip %s: %d points; Java %s, GC %s%n", osm,
+                f.mapBytes() / 1e6, f.segments(), trip, f.points(), Runtime.version(), collectors());
         out.printf(Locale.ROOT, "load: %.3f s, %.1f MB/s; bare SAX pass %.3f s (load / SAX = %.2f); heap after load "
                 + "%.1f MB%n", f.loadS(), f.loadMbPerS(), f.saxOnlyS(), f.loadS() / f.saxOnlyS(), f.heapAfterLoadMb());
         out.println("| variant | points/s | p50 us | p99 us | full-scan points/s | index / full scan |");
@@ -92,10 +92,21 @@ final class BenchCommand implements Callable<Integer> {
         return ExitCodes.OK;
     }
 
+    /** The garbage collectors of this JVM, as it names them (G1 by default; Parallel with -XX:+UseParallelGC). */
+    static String collectors() {
+        StringBuilder sb = new StringBuilder();
+        for (java.lang.management.GarbageCollectorMXBean b : java.lang.management.ManagementFactory
+                .getGarbageCollectorMXBeans()) {
+            sb.append(sb.length() == 0 ? "" : " + ").append(b.getName());
+        }
+        return sb.toString();
+    }
+
     private static void writeJson(Path file, MatchBenchmark.Figures f) throws IOException {
         try (JsonGenerator g = new JsonFactory().createGenerator(Files.newOutputStream(file), JsonEncoding.UTF8)) {
             g.useDefaultPrettyPrinter();
             g.writeStartObject();
+            g.writeStringField("gc", collectors());
             g.writeNumberField("map_bytes", f.mapBytes());
             g.writeNumberField("segments", f.segments());
             g.writeNumberField("points", f.points());

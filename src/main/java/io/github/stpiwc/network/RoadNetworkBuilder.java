@@ -63,16 +63,27 @@ public final class RoadNetworkBuilder {
      */
     public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long[] refs, long line,
                                   long column) {
-        WayOrigin origin = new WayOrigin(wayId, refs.length, line, column);
-        for (long ref : refs) {
-            if (coordinates.slotOf(ref) < 0) {
-                // perhaps listed later in the file: decided when the network is built
-                deferred.add(new DeferredWay(highway, name, oneway, refs.clone(), origin));
-                return this;
+        int[] slots = slotsOf(refs);
+        if (slots == null) {
+            // a node perhaps listed later in the file: decided when the network is built
+            deferred.add(new DeferredWay(highway, name, oneway, refs.clone(),
+                    new WayOrigin(wayId, refs.length, line, column)));
+            return this;
+        }
+        addWay(wayId, highway, name, oneway, refs, slots, line, column);
+        return this;
+    }
+
+    /** The slots of every node of a way, or null when one is not known (yet). */
+    private int[] slotsOf(long[] refs) {
+        int[] slots = new int[refs.length];
+        for (int i = 0; i < refs.length; i++) {
+            slots[i] = coordinates.slotOf(refs[i]);
+            if (slots[i] < 0) {
+                return null;
             }
         }
-        addWay(highway, name, oneway, refs, origin);
-        return this;
+        return slots;
     }
 
     /**
@@ -95,16 +106,15 @@ public final class RoadNetworkBuilder {
         return firstWithoutSegment;
     }
 
-    private void addWay(String highway, String name, Oneway oneway, long[] refs, WayOrigin origin) {
-        long wayId = origin.wayId();
+    /** Adds a way's segments; {@code slots[i]} is the slot of node i, -1 when missing (the way is cut). */
+    private void addWay(long wayId, String highway, String name, Oneway oneway, long[] refs, int[] slots, long line,
+                        long column) {
         boolean cut = false;
         int before = edges.size();
         String sharedHighway = highways.computeIfAbsent(highway, h -> h);
-        int next = refs.length == 0 ? -1 : coordinates.slotOf(refs[0]);
         for (int i = 0; i + 1 < refs.length; i++) {
-            int a = next;
-            int b = coordinates.slotOf(refs[i + 1]);
-            next = b;
+            int a = slots[i];
+            int b = slots[i + 1];
             if (a < 0 || b < 0) {
                 cut = true;
                 continue;
@@ -127,7 +137,7 @@ public final class RoadNetworkBuilder {
         if (edges.size() == before) {
             waysWithoutSegment++;
             if (firstWithoutSegment == null) {
-                firstWithoutSegment = origin;
+                firstWithoutSegment = new WayOrigin(wayId, refs.length, line, column);
             }
         }
     }
@@ -193,7 +203,11 @@ public final class RoadNetworkBuilder {
     /** The network of the ways added, with its spatial index built. */
     public RoadNetwork build(String profile) {
         for (DeferredWay w : deferred) {
-            addWay(w.highway, w.name, w.oneway, w.refs, w.origin);
+            int[] slots = new int[w.refs.length];
+            for (int i = 0; i < slots.length; i++) {
+                slots[i] = coordinates.slotOf(w.refs[i]);
+            }
+            addWay(w.origin.wayId(), w.highway, w.name, w.oneway, w.refs, slots, w.origin.line(), w.origin.column());
         }
         deferred.clear();
         handOver();

@@ -9,4 +9,16 @@ package io.github.stpiwc.network;
  * @param lonDeg longitude [deg]
  */
 public record RoadNode(int index, long osmId, double latDeg, double lonDeg) {
+
+    /** By OSM id alone: the graph hashes vertices on every insertion, and equal nodes share it. */
+    @Override
+    public int hashCode() {
+        return Long.hashCode(osmId);
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof RoadNode n && n.osmId == osmId && n.index == index && n.latDeg == latDeg
+                && n.lonDeg == lonDeg;
+    }
 }
