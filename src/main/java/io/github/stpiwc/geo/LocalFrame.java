@@ -48,6 +48,6 @@ public record LocalFrame(double lat0Deg, double lon0Deg, double metresPerDegLon)
     public static double distanceM(double lat1, double lon1, double lat2, double lon2) {
         double dy = (lat2 - lat1) * METRES_PER_DEG_LAT;
         double dx = (lon2 - lon1) * METRES_PER_DEG_LAT * Math.cos(Math.toRadians((lat1 + lat2) / 2));
-        return Math.hypot(dx, dy);
+        return Planar.length(dx, dy);
     }
 }

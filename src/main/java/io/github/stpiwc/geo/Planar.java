@@ -20,7 +20,15 @@ public final class Planar {
         } else if (t > 1) {
             t = 1;
         }
-        return Math.hypot(px - (ax + t * vx), py - (ay + t * vy));
+        return length(px - (ax + t * vx), py - (ay + t * vy));
+    }
+
+    /**
+     * The length of the vector (dx, dy) [m]. Unlike {@link Math#hypot} it does not guard against
+     * overflow, which distances on Earth in metres never reach, and it is several times faster.
+     */
+    public static double length(double dx, double dy) {
+        return Math.sqrt(dx * dx + dy * dy);
     }
 
     /**

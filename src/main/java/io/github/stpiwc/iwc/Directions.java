@@ -1,6 +1,7 @@
 package io.github.stpiwc.iwc;
 
 import io.github.stpiwc.geo.LocalFrame;
+import io.github.stpiwc.geo.Planar;
 import io.github.stpiwc.trajectory.GpsFix;
 
 /** The directions of travel of spec section 6, as angles {@code atan2(north, east)} [rad]. */
@@ -21,7 +22,7 @@ public final class Directions {
         LocalFrame f = LocalFrame.at(a.latDeg(), a.lonDeg());
         double dx = f.x(b.lonDeg());
         double dy = f.y(b.latDeg());
-        return Math.hypot(dx, dy) < MIN_SEPARATION_M ? Double.NaN : Math.atan2(dy, dx);
+        return Planar.length(dx, dy) < MIN_SEPARATION_M ? Double.NaN : Math.atan2(dy, dx);
     }
 
     /**
@@ -31,9 +32,9 @@ public final class Directions {
      * Coordinates are in one local frame [m]; {@code NaN} when it cannot be oriented (h undefined).
      */
     public static double fittedRad(double x0, double y0, double x1, double y1, double x2, double y2, double hRad) {
-        double d02 = Math.hypot(x2 - x0, y2 - y0);
-        if (d02 < MIN_SEPARATION_M && Math.hypot(x1 - x0, y1 - y0) < MIN_SEPARATION_M
-                && Math.hypot(x2 - x1, y2 - y1) < MIN_SEPARATION_M) {
+        double d02 = Planar.length(x2 - x0, y2 - y0);
+        if (d02 < MIN_SEPARATION_M && Planar.length(x1 - x0, y1 - y0) < MIN_SEPARATION_M
+                && Planar.length(x2 - x1, y2 - y1) < MIN_SEPARATION_M) {
             return hRad;
         }
         double mx = (x0 + x1 + x2) / 3;

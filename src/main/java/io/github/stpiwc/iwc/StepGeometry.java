@@ -30,6 +30,9 @@ public final class StepGeometry {
     private final double[] fittedAngleRad;
     private final double[] nodeX;
     private final double[] nodeY;
+    /** The window-node number of the first and second end of each candidate. */
+    private final int[] firstNode;
+    private final int[] secondNode;
 
     /**
      * @param candidates the candidates of the window of (p_j, p_{j+1}); at least one
@@ -56,7 +59,9 @@ public final class StepGeometry {
         fittedAngleRad = new double[k];
         double[] nx = new double[2 * k];
         double[] ny = new double[2 * k];
-        long[] seen = new long[2 * k];
+        firstNode = new int[k];
+        secondNode = new int[k];
+        java.util.Map<Integer, Integer> slotOfNode = new java.util.HashMap<>(4 * k);
         int nodes = 0;
         for (int i = 0; i < k; i++) {
             RoadEdge e = this.candidates.get(i);
@@ -74,20 +79,21 @@ public final class StepGeometry {
                     : Planar.angleToRoad(headingRad, road, e.isOneway());
             fittedAngleRad[i] = Double.isNaN(fittedRad) ? Double.NaN
                     : Planar.angleToRoad(fittedRad, road, e.isOneway());
-            nodes = addNode(a, firstX[i], firstY[i], seen, nx, ny, nodes);
-            nodes = addNode(b, secondX[i], secondY[i], seen, nx, ny, nodes);
+            nodes = addNode(a, firstX[i], firstY[i], slotOfNode, nx, ny, nodes);
+            firstNode[i] = slotOfNode.get(a.index());
+            nodes = addNode(b, secondX[i], secondY[i], slotOfNode, nx, ny, nodes);
+            secondNode[i] = slotOfNode.get(b.index());
         }
         nodeX = java.util.Arrays.copyOf(nx, nodes);
         nodeY = java.util.Arrays.copyOf(ny, nodes);
     }
 
-    private static int addNode(RoadNode n, double x, double y, long[] seen, double[] nx, double[] ny, int count) {
-        for (int i = 0; i < count; i++) {
-            if (seen[i] == n.index()) {
-                return count;
-            }
+    /** Adds a window node unless already there; returns the new count. */
+    private static int addNode(RoadNode n, double x, double y, java.util.Map<Integer, Integer> slotOfNode,
+                               double[] nx, double[] ny, int count) {
+        if (slotOfNode.putIfAbsent(n.index(), count) != null) {
+            return count;
         }
-        seen[count] = n.index();
         nx[count] = x;
         ny[count] = y;
         return count + 1;
@@ -180,6 +186,11 @@ public final class StepGeometry {
             }
         }
         return 1;
+    }
+
+    /** The window-node number (see {@link #nodeX}) of an end of segment i (0 first, 1 second). */
+    public int endNode(int i, int end) {
+        return end == 0 ? firstNode[i] : secondNode[i];
     }
 
     /** x of an end of segment i (0 first, 1 second) [m]. */

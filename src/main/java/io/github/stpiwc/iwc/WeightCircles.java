@@ -12,19 +12,24 @@ final class WeightCircles {
      * w_d = 1; otherwise w_d = |OP| / R with R the smallest radius that is >= |OP| and > 0.
      */
     static double distanceWeight(StepGeometry g, double ox, double oy) {
-        double op = Math.hypot(g.px() - ox, g.py() - oy);
-        double rMax = 0;
-        double r = Double.POSITIVE_INFINITY;
+        // squared distances compare as the distances do: one square root at the end
+        double op2 = sq(g.px() - ox) + sq(g.py() - oy);
+        double rMax2 = 0;
+        double r2 = Double.POSITIVE_INFINITY;
         for (int n = 0; n < g.nodeCount(); n++) {
-            double radius = Math.hypot(g.nodeX(n) - ox, g.nodeY(n) - oy);
-            if (radius > rMax) {
-                rMax = radius;
+            double radius2 = sq(g.nodeX(n) - ox) + sq(g.nodeY(n) - oy);
+            if (radius2 > rMax2) {
+                rMax2 = radius2;
             }
-            if (radius >= op && radius > 0 && radius < r) {
-                r = radius;
+            if (radius2 >= op2 && radius2 > 0 && radius2 < r2) {
+                r2 = radius2;
             }
         }
-        return op >= rMax ? 1.0 : op / r;
+        return op2 >= rMax2 ? 1.0 : Math.sqrt(op2 / r2);
+    }
+
+    private static double sq(double v) {
+        return v * v;
     }
 
     /** O of GV and AV: the window node nearest to P (its index among the window nodes). */
@@ -32,7 +37,7 @@ final class WeightCircles {
         int best = 0;
         double bestD = Double.POSITIVE_INFINITY;
         for (int n = 0; n < g.nodeCount(); n++) {
-            double d = Math.hypot(g.nodeX(n) - g.px(), g.nodeY(n) - g.py());
+            double d = sq(g.nodeX(n) - g.px()) + sq(g.nodeY(n) - g.py());
             if (d < bestD) {
                 bestD = d;
                 best = n;

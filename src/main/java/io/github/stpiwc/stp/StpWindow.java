@@ -1,6 +1,7 @@
 package io.github.stpiwc.stp;
 
 import io.github.stpiwc.geo.LocalFrame;
+import io.github.stpiwc.geo.Planar;
 import io.github.stpiwc.trajectory.GpsFix;
 
 /**
@@ -47,7 +48,7 @@ public record StpWindow(LocalFrame frame, double semiMajorM, double halfFocalM, 
         double y2 = frame.y(p2.latDeg());
         double dx = x2 - x1;
         double dy = y2 - y1;
-        double c = Math.hypot(dx, dy) / 2;
+        double c = Planar.length(dx, dy) / 2;
         double v = p1.speedMps();
         if (!(v >= 0)) {
             v = 2 * c / dt;
