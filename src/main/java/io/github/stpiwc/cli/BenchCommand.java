@@ -10,6 +10,8 @@ import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripReader;
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.lang.management.GarbageCollectorMXBean;
+import java.lang.management.ManagementFactory;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -18,9 +20,9 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
-import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code bench}: load and matching speed on a map and a trip. */
 @Command(name = "bench", mixinStandardHelpOptions = true, sortOptions = false,
@@ -95,8 +97,7 @@ final class BenchCommand implements Callable<Integer> {
     /** The garbage collectors of this JVM, as it names them (G1 by default; Parallel with -XX:+UseParallelGC). */
     static String collectors() {
         StringBuilder sb = new StringBuilder();
-        for (java.lang.management.GarbageCollectorMXBean b : java.lang.management.ManagementFactory
-                .getGarbageCollectorMXBeans()) {
+        for (GarbageCollectorMXBean b : ManagementFactory.getGarbageCollectorMXBeans()) {
             sb.append(sb.length() == 0 ? "" : " + ").append(b.getName());
         }
         return sb.toString();

@@ -1,5 +1,8 @@
 package io.github.stpiwc.iwc;
 
+import java.util.Arrays;
+import java.util.stream.IntStream;
+
 /**
  * Classic STP-IWC (thesis section 3.2, Algorithm 3; section 2.4): the weight of eq. 2-13 with a
  * w_d per candidate, from weighted circles centred at O_i, the end of e_i that lies ahead in the
@@ -39,7 +42,7 @@ final class ClassicIwcScorer implements CandidateScorer {
         int k = g.size();
         // candidates that approach the same crossroad share its circles: w_d once per centre node
         double[] wdOfNode = new double[g.nodeCount()];
-        java.util.Arrays.fill(wdOfNode, Double.NaN);
+        Arrays.fill(wdOfNode, Double.NaN);
         int[] order = new int[k];
         double[] bound = new double[k];
         for (int i = 0; i < k; i++) {
@@ -47,7 +50,7 @@ final class ClassicIwcScorer implements CandidateScorer {
             bound[i] = Math.max(n.d(i), n.a(i) + n.b(i));
         }
         if (k > BOUND_FROM) {
-            order = java.util.stream.IntStream.range(0, k).boxed()
+            order = IntStream.range(0, k).boxed()
                     .sorted((a, b) -> Double.compare(bound[b], bound[a]))
                     .mapToInt(Integer::intValue).toArray();
         }

@@ -6,7 +6,10 @@ import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNode;
 import io.github.stpiwc.stp.Candidates;
 import io.github.stpiwc.trajectory.GpsFix;
+import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 
 /**
  * The parameters that every IWC variant reads for one step (spec section 6): the matched point
@@ -61,7 +64,7 @@ public final class StepGeometry {
         double[] ny = new double[2 * k];
         firstNode = new int[k];
         secondNode = new int[k];
-        java.util.Map<Integer, Integer> slotOfNode = new java.util.HashMap<>(4 * k);
+        Map<Integer, Integer> slotOfNode = new HashMap<>(4 * k);
         int nodes = 0;
         for (int i = 0; i < k; i++) {
             RoadEdge e = this.candidates.get(i);
@@ -84,12 +87,12 @@ public final class StepGeometry {
             nodes = addNode(b, secondX[i], secondY[i], slotOfNode, nx, ny, nodes);
             secondNode[i] = slotOfNode.get(b.index());
         }
-        nodeX = java.util.Arrays.copyOf(nx, nodes);
-        nodeY = java.util.Arrays.copyOf(ny, nodes);
+        nodeX = Arrays.copyOf(nx, nodes);
+        nodeY = Arrays.copyOf(ny, nodes);
     }
 
     /** Adds a window node unless already there; returns the new count. */
-    private static int addNode(RoadNode n, double x, double y, java.util.Map<Integer, Integer> slotOfNode,
+    private static int addNode(RoadNode n, double x, double y, Map<Integer, Integer> slotOfNode,
                                double[] nx, double[] ny, int count) {
         if (slotOfNode.putIfAbsent(n.index(), count) != null) {
             return count;

@@ -1,5 +1,7 @@
 package io.github.stpiwc.iwc;
 
+import java.util.EnumSet;
+
 /**
  * The matching strategies by their file-name codes: the four IWC variants of the thesis (sections
  * 3.2 and 3.3), which score each point alone, and TP, which matches along the road network.
@@ -43,8 +45,8 @@ public enum Variant {
     }
 
     /** The thesis's four variants: S0, GV, AV, iwc. */
-    public static java.util.EnumSet<Variant> thesisVariants() {
-        return java.util.EnumSet.of(S0, GV, AV, IWC);
+    public static EnumSet<Variant> thesisVariants() {
+        return EnumSet.of(S0, GV, AV, IWC);
     }
 
     /** Whether this is one of the thesis's four variants, scored point by point in the STP window. */

@@ -14,6 +14,7 @@ import io.github.stpiwc.stp.StpWindow;
 import io.github.stpiwc.trajectory.GpsFix;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 
 /**
@@ -210,8 +211,8 @@ public final class TopologyMatcher {
     private boolean transit(Layer prev, GpsFix fix, State[] states, double[] score, int[] back) {
         double straight = LocalFrame.distanceM(prev.fix.latDeg(), prev.fix.lonDeg(), fix.latDeg(), fix.lonDeg());
         double bound = reachableM(prev.fix, fix);
-        java.util.Arrays.fill(score, Double.NEGATIVE_INFINITY);
-        java.util.Arrays.fill(back, -1);
+        Arrays.fill(score, Double.NEGATIVE_INFINITY);
+        Arrays.fill(back, -1);
         double bestPrev = Double.NEGATIVE_INFINITY;
         for (double s : prev.score) {
             bestPrev = Math.max(bestPrev, s);
