@@ -3,7 +3,6 @@ package io.github.stpiwc.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.File;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
@@ -11,11 +10,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
-import javax.xml.XMLConstants;
-import javax.xml.transform.stream.StreamSource;
-import javax.xml.validation.Schema;
-import javax.xml.validation.SchemaFactory;
-import javax.xml.validation.Validator;
+import io.github.stpiwc.gpx.Gpx11Schema;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -70,19 +65,8 @@ class MatchCommandTest {
     }
 
     @Test
-    void everyGpxValidatesAgainstTheGpx11Schema() throws Exception {
-        SchemaFactory sf = SchemaFactory.newInstance(XMLConstants.W3C_XML_SCHEMA_NS_URI);
-        sf.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
-        sf.setProperty(XMLConstants.ACCESS_EXTERNAL_SCHEMA, "");
-        Schema schema = sf.newSchema(new File("src/test/resources/schema/gpx-1.1.xsd"));
-        Validator v = schema.newValidator();
-        List<Path> files = gpxFiles();
-        assertTrue(files.size() > 1000);
-        for (Path f : files) {
-            v.validate(new StreamSource(f.toFile()));
-            String text = Files.readString(f);
-            assertTrue(!text.matches("(?s).*\\d[eE]-\\d.*"), "no E notation in " + f);
-        }
+    void everyGpxValidatesAgainstTheGpx11Schema() {
+        assertTrue(Gpx11Schema.assertAllValid(out).size() > 1000);
     }
 
     @Test

@@ -1,5 +1,6 @@
 package io.github.stpiwc.cli;
 
+import io.github.stpiwc.gpx.Gpx11Schema;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -36,6 +37,7 @@ class MatchSummaryCliTest {
         CliRun run = CliRun.of(args);
         assertEquals(ExitCodes.OK, run.exitCode(), run.err());
         assertEquals("", run.err());
+        Gpx11Schema.assertAllValid(out);
         return run;
     }
 

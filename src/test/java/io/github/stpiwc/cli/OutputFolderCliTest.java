@@ -1,5 +1,6 @@
 package io.github.stpiwc.cli;
 
+import io.github.stpiwc.gpx.Gpx11Schema;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -36,8 +37,12 @@ class OutputFolderCliTest {
     }
 
     private CliRun match(Path out) {
-        return CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", trip.toString(),
+        CliRun run = CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", trip.toString(),
                 "--out", out.toString());
+        if (run.exitCode() == ExitCodes.OK) {
+            Gpx11Schema.assertAllValid(out);
+        }
+        return run;
     }
 
     private record Wrote(int gpxFiles, String stamp) {
