@@ -142,6 +142,12 @@ final class EvaluateCommand implements Callable<Integer> {
         }
         DatasetReport report = new DatasetReport(reports);
         if (reports.size() > 1) {
+            for (TrackReport t : reports) {
+                out.printf(Locale.ROOT, "Track %s (%d judged points):%n", t.track(),
+                        t.scores().values().iterator().next().judged());
+                out.print(ReportFormats.table(t.scores(), null));
+                out.println();
+            }
             out.println("Goodness % (share of judged points on the true route) per track:");
             out.println(perTrackTable(report));
         }
