@@ -33,7 +33,8 @@ import picocli.CommandLine.Model.CommandSpec;
 @Command(name = "match", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Match a GPS trip onto the roads of an OSM extract with the STP-IWC variants.",
             "Writes one GPX file per matched point and variant (yyyy_MM_dd_HH_mm_ss_XX_candidates_number_N.gpx) "
-                + "and matches.csv into the output folder, all or nothing, and one summary line per variant.",
+                + "and the run's table yyyy_MM_dd_HH_mm_ss_matches.csv (also as matches.csv, the latest run's) into the "
+                + "output folder, all or nothing, and one summary line per variant.",
             "With neither --osm nor --trip it runs on the sample bundled in data/."})
 final class MatchCommand implements Callable<Integer> {
 
@@ -91,7 +92,10 @@ final class MatchCommand implements Callable<Integer> {
                     }
                 }
             }
-            MatchesCsv.write(dir.stage("matches.csv"), results.values());
+            // the run's own table, never replaced, and matches.csv, the table of the latest run
+            Path runTable = dir.stage(dir.stamp() + "_matches.csv");
+            MatchesCsv.write(runTable, results.values());
+            Files.copy(runTable, dir.stage("matches.csv"));
             dir.commit();
             OsmLoadReport load = reader.lastReport();
             stdout.printf(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways kept, %d cut at "
@@ -102,7 +106,8 @@ final class MatchCommand implements Callable<Integer> {
             for (MatchResult r : results.values()) {
                 stdout.println(summaryLine(r));
             }
-            stdout.printf(Locale.ROOT, "wrote %d GPX files and matches.csv to %s (run %s)%n", files, out, dir.stamp());
+            stdout.printf(Locale.ROOT, "wrote %d GPX files, %s_matches.csv and matches.csv to %s (run %s)%n", files,
+                    dir.stamp(), out, dir.stamp());
             if (html != null) {
                 writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), network, t, results, null));
             }

@@ -22,7 +22,7 @@ import org.junit.jupiter.api.io.TempDir;
 class OutputFolderCliTest {
 
     private static final Pattern WROTE =
-            Pattern.compile("wrote (\\d+) GPX files and matches.csv to .* \\(run (\\S+)\\)");
+            Pattern.compile("wrote (\\d+) GPX files, \\S+_matches.csv and matches.csv to .* \\(run (\\S+)\\)");
 
     @TempDir
     Path tmp;
@@ -61,7 +61,7 @@ class OutputFolderCliTest {
         Wrote w = wrote(match(out));
         assertTrue(w.gpxFiles() > 0);
         assertEquals(w.gpxFiles(), CliRun.filesIn(out, ".gpx").size());
-        assertEquals(List.of("matches.csv"), CliRun.filesIn(out, ".csv"));
+        assertEquals(List.of(w.stamp() + "_matches.csv", "matches.csv"), CliRun.filesIn(out, ".csv"));
         assertEquals(List.of(), CliRun.filesIn(out, ".tmp"));
     }
 
@@ -97,6 +97,17 @@ class OutputFolderCliTest {
                     .toList()));
         }
         assertEquals("keep me", Files.readString(out.resolve("matches.csv").resolve("keep.txt")));
+    }
+
+    @Test
+    void twoRunsBackToBackIntoOneFolderBothKeepTheirTablesAndMatchesCsvIsTheLatest() throws IOException {
+        Path out = tmp.resolve("out");
+        Wrote first = wrote(match(out));
+        String firstTable = Files.readString(out.resolve(first.stamp() + "_matches.csv"));
+        Wrote second = wrote(match(out));
+        assertEquals(firstTable, Files.readString(out.resolve(first.stamp() + "_matches.csv")), "first table kept");
+        assertEquals(Files.readString(out.resolve(second.stamp() + "_matches.csv")),
+                Files.readString(out.resolve("matches.csv")));
     }
 
     @Test
