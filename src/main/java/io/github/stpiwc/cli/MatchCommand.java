@@ -140,7 +140,7 @@ final class MatchCommand implements Callable<Integer> {
         }
     }
 
-    /** One line per variant: points asked, matched, unmatched (and why), matching time. */
+    /** One line per variant: points asked, matched, unmatched (and why), TP's restarts, matching time. */
     static String summaryLine(MatchResult r) {
         int asked = r.points().size();
         int matched = r.matched();
@@ -149,6 +149,9 @@ final class MatchCommand implements Callable<Integer> {
         if (asked > matched) {
             sb.append(String.format(Locale.ROOT, " (%d no candidate, %d time not increasing)", r.noCandidate(),
                     r.timeNotIncreasing()));
+        }
+        if (!r.variant().isThesisVariant()) {
+            sb.append(String.format(Locale.ROOT, ", %d restart%s", r.restarts(), r.restarts() == 1 ? "" : "s"));
         }
         sb.append(String.format(Locale.ROOT, ", %.1f ms", r.totalNanos() / 1e6));
         return sb.toString();

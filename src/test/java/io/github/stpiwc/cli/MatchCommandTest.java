@@ -49,7 +49,8 @@ class MatchCommandTest {
         for (String v : new String[] {"S0:", "GV:", "AV:", "iwc:"}) {
             assertTrue(stdout.lines().anyMatch(l -> l.startsWith(v) && l.contains("359 points")), stdout);
         }
-        assertTrue(stdout.lines().anyMatch(l -> l.startsWith("TP:") && l.contains("361 points")), stdout);
+        assertTrue(stdout.lines().anyMatch(l -> l.startsWith("TP:") && l.contains("361 points")
+                && l.matches(".*, \\d+ restarts?, .*")), stdout);
     }
 
     @Test
