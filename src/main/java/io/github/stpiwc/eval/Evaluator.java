@@ -3,10 +3,9 @@ package io.github.stpiwc.eval;
 import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.matching.MatchOptions;
 import io.github.stpiwc.matching.MatchResult;
-import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.NearestRoadMatcher;
+import io.github.stpiwc.matching.SegmentChoice;
 import io.github.stpiwc.matching.TripMatcher;
-import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
@@ -52,71 +51,50 @@ public final class Evaluator {
     public TrackReport evaluate(String track, RoadNetwork network, Trajectory trip, GroundTruth truth,
                                 Map<Variant, MatchResult> results, boolean withNearest) {
         RouteJudge judge = new RouteJudge(truth, network);
-        int n = trip.size();
-        int[] nearestTrue = new int[n];
-        for (int i = FIRST_JUDGED_INDEX; i < n; i++) {
-            nearestTrue[i] = judge.nearestTrueSegment(trip.fixes().get(i));
-        }
+        int[] nearestTrue = judge.nearestTrueSegments(trip);
         Map<String, VariantScore> scores = new LinkedHashMap<>();
         List<PointScore> points = new ArrayList<>();
         for (MatchResult r : results.values()) {
-            int k = r.points().size();
-            GpsFix[] fixes = new GpsFix[k];
-            RoadEdge[] chosen = new RoadEdge[k];
-            long[] nanos = new long[k];
-            for (int i = 0; i < k; i++) {
-                MatchedPoint p = r.points().get(i);
-                fixes[i] = p.fix();
-                chosen[i] = p.segment();
-                nanos[i] = p.nanos();
-            }
-            scores.put(r.variant().code(), score(track, r.variant().code(), judge, nearestTrue, fixes, chosen,
-                    nanos, points));
+            scores.put(r.variant().code(), score(track, r.variant().code(), judge, nearestTrue, r.points(), points));
         }
-        if (withNearest && n > FIRST_JUDGED_INDEX) {
+        if (withNearest && trip.size() > FIRST_JUDGED_INDEX) {
             List<NearestRoadMatcher.Snap> snaps = new NearestRoadMatcher(network).match(trip, FIRST_JUDGED_INDEX);
-            int k = snaps.size();
-            GpsFix[] fixes = new GpsFix[k];
-            RoadEdge[] chosen = new RoadEdge[k];
-            long[] nanos = new long[k];
-            for (int i = 0; i < k; i++) {
-                fixes[i] = snaps.get(i).fix();
-                chosen[i] = snaps.get(i).segment();
-                nanos[i] = snaps.get(i).nanos();
-            }
-            scores.put(NEAREST, score(track, NEAREST, judge, nearestTrue, fixes, chosen, nanos, points));
+            scores.put(NEAREST, score(track, NEAREST, judge, nearestTrue, snaps, points));
         }
         return new TrackReport(track, scores, points);
     }
 
     /**
-     * Scores the points a matcher was asked: {@code chosen[i]} is the segment of {@code fixes[i]},
-     * {@code null} when unmatched.
+     * Scores the points a matcher was asked, adding each judged one to {@code points};
+     * {@code nearestTrue} is {@link RouteJudge#nearestTrueSegments} of the trip.
      */
-    static VariantScore score(String track, String matcher, RouteJudge judge, int[] nearestTrue, GpsFix[] fixes,
-                              RoadEdge[] chosen, long[] nanos, List<PointScore> points) {
+    static VariantScore score(String track, String matcher, RouteJudge judge, int[] nearestTrue,
+                              List<? extends SegmentChoice> choices, List<PointScore> points) {
         int judged = 0;
         int unjudged = 0;
         int unmatched = 0;
         int[] counts = new int[Score.values().length];
-        for (int i = 0; i < fixes.length; i++) {
-            if (fixes[i].index() < FIRST_JUDGED_INDEX) {
+        long[] sorted = new long[choices.size()];
+        for (int i = 0; i < sorted.length; i++) {
+            SegmentChoice c = choices.get(i);
+            sorted[i] = c.nanos();
+            GpsFix fix = c.fix();
+            if (fix.index() < FIRST_JUDGED_INDEX) {
                 continue; // every matcher is judged on the same points
             }
-            if (chosen[i] == null) {
+            if (c.segment() == null) {
                 unmatched++;
             }
-            int t = nearestTrue[fixes[i].index()];
+            int t = nearestTrue[fix.index()];
             if (t < 0) {
                 unjudged++;
                 continue;
             }
             judged++;
-            Score s = judge.score(fixes[i], t, chosen[i]);
+            Score s = judge.score(fix, t, c.segment());
             counts[s.ordinal()]++;
-            points.add(new PointScore(track, matcher, fixes[i], chosen[i], s));
+            points.add(new PointScore(track, matcher, fix, c.segment(), s));
         }
-        long[] sorted = nanos.clone();
         Arrays.sort(sorted);
         return new VariantScore(judged, unjudged, unmatched, counts[Score.POSITION.ordinal()],
                 counts[Score.DIRECTION.ordinal()], counts[Score.WRONG.ordinal()], sorted);

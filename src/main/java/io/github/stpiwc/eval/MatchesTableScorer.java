@@ -1,6 +1,7 @@
 package io.github.stpiwc.eval;
 
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.matching.SegmentChoice;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.GpsFix;
@@ -31,6 +32,14 @@ public final class MatchesTableScorer {
     private record WaySegment(long wayId, int segmentIndex) {
     }
 
+    /** One row of the table: the point and its segment; the table holds no timing. */
+    private record Row(GpsFix fix, RoadEdge segment) implements SegmentChoice {
+        @Override
+        public long nanos() {
+            return 0;
+        }
+    }
+
     /** Per variant code, in table order, the thesis's table row. */
     public static Map<String, VariantScore> score(Path matchesCsv, RoadNetwork network, Trajectory trip,
                                                   GroundTruth truth) {
@@ -38,8 +47,7 @@ public final class MatchesTableScorer {
         for (RoadEdge e : network.edges()) {
             byWaySegment.put(new WaySegment(e.wayId(), e.segmentIndex()), e);
         }
-        Map<String, List<GpsFix>> fixes = new LinkedHashMap<>();
-        Map<String, List<RoadEdge>> chosen = new LinkedHashMap<>();
+        Map<String, List<Row>> rows = new LinkedHashMap<>();
         CSVFormat format = CSVFormat.DEFAULT.builder().setHeader().setSkipHeaderRecord(true).get();
         try (Reader r = Files.newBufferedReader(matchesCsv); CSVParser p = CSVParser.parse(r, format)) {
             for (CSVRecord rec : p) {
@@ -58,23 +66,16 @@ public final class MatchesTableScorer {
                                 "way " + rec.get("way_id") + " segment " + rec.get("segment_index") + " is not in the map");
                     }
                 }
-                fixes.computeIfAbsent(variant, k -> new ArrayList<>()).add(trip.fixes().get(index));
-                chosen.computeIfAbsent(variant, k -> new ArrayList<>()).add(e);
+                rows.computeIfAbsent(variant, k -> new ArrayList<>()).add(new Row(trip.fixes().get(index), e));
             }
         } catch (IOException | IllegalArgumentException | IllegalStateException e) {
             throw new InputException(matchesCsv, 0, 0, "not a matches.csv table: " + e.getMessage(), e);
         }
         RouteJudge judge = new RouteJudge(truth, network);
-        int[] nearestTrue = new int[trip.size()];
-        for (GpsFix f : trip.fixes()) {
-            nearestTrue[f.index()] = judge.nearestTrueSegment(f);
-        }
+        int[] nearestTrue = judge.nearestTrueSegments(trip);
         Map<String, VariantScore> out = new LinkedHashMap<>();
-        for (Map.Entry<String, List<GpsFix>> v : fixes.entrySet()) {
-            List<RoadEdge> c = chosen.get(v.getKey());
-            out.put(v.getKey(), Evaluator.score("", v.getKey(), judge, nearestTrue,
-                    v.getValue().toArray(new GpsFix[0]), c.toArray(new RoadEdge[0]), new long[c.size()],
-                    new ArrayList<>()));
+        for (Map.Entry<String, List<Row>> v : rows.entrySet()) {
+            out.put(v.getKey(), Evaluator.score("", v.getKey(), judge, nearestTrue, v.getValue(), new ArrayList<>()));
         }
         return out;
     }

@@ -7,6 +7,7 @@ import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNode;
 import io.github.stpiwc.trajectory.GpsFix;
+import io.github.stpiwc.trajectory.Trajectory;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
@@ -84,6 +85,18 @@ public final class RouteJudge {
             }
         }
         return best;
+    }
+
+    /**
+     * The true segment nearest to each fix of a trip, by fix index (see {@link #nearestTrueSegment});
+     * -1 for the fixes no matcher is judged on (before {@link Evaluator#FIRST_JUDGED_INDEX}).
+     */
+    public int[] nearestTrueSegments(Trajectory trip) {
+        int[] out = new int[trip.size()];
+        for (GpsFix f : trip.fixes()) {
+            out[f.index()] = f.index() < Evaluator.FIRST_JUDGED_INDEX ? -1 : nearestTrueSegment(f);
+        }
+        return out;
     }
 
     /** Whether a segment, as an unordered node pair, is on the true route. */

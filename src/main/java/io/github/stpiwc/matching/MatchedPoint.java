@@ -26,7 +26,7 @@ import io.github.stpiwc.trajectory.GpsFix;
  */
 public record MatchedPoint(GpsFix fix, int windowCounter, Variant variant, MatchStatus status, int candidates,
                            RoadEdge segment, RoadNode source, RoadNode target, double score, double distanceM,
-                           double aRad, double bRad, double distanceWeight, long nanos) {
+                           double aRad, double bRad, double distanceWeight, long nanos) implements SegmentChoice {
 
     public boolean isMatched() {
         return status == MatchStatus.MATCHED;

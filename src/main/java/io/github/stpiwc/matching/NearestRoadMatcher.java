@@ -45,6 +45,6 @@ public final class NearestRoadMatcher {
      * @param segment the nearest segment
      * @param nanos   time it took [ns]
      */
-    public record Snap(GpsFix fix, RoadEdge segment, long nanos) {
+    public record Snap(GpsFix fix, RoadEdge segment, long nanos) implements SegmentChoice {
     }
 }

@@ -2,7 +2,7 @@ package io.github.stpiwc.matching;
 
 import io.github.stpiwc.iwc.CandidateScorer;
 import io.github.stpiwc.iwc.Choice;
-import io.github.stpiwc.iwc.Directions;
+import io.github.stpiwc.iwc.LastHeading;
 import io.github.stpiwc.iwc.StepGeometry;
 import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.network.RoadEdge;
@@ -30,7 +30,7 @@ public final class OnlineMatcher {
     private GpsFix previous2;
     private GpsFix previous1;
     private int received;
-    private double lastHeadingRad = Double.NaN;
+    private final LastHeading heading = new LastHeading();
 
     /**
      * @param network  the road network to match on
@@ -64,12 +64,7 @@ public final class OnlineMatcher {
         long start = System.nanoTime();
         GpsFix pj = previous2;
         GpsFix pj1 = previous1;
-        if (pj1 != null) {
-            double h = Directions.bearingRad(pj1, fix);
-            if (!Double.isNaN(h)) {
-                lastHeadingRad = h;
-            }
-        }
+        double headingRad = heading.update(pj1, fix);
         previous2 = previous1;
         previous1 = fix;
         int j = received - 2;
@@ -93,7 +88,7 @@ public final class OnlineMatcher {
             }
             return out;
         }
-        StepGeometry g = new StepGeometry(candidates, pj, pj1, fix, lastHeadingRad);
+        StepGeometry g = new StepGeometry(candidates, pj, pj1, fix, headingRad);
         long shared = System.nanoTime() - start;
         for (CandidateScorer s : scorers) {
             long t0 = System.nanoTime();

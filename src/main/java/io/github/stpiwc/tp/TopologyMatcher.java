@@ -2,7 +2,7 @@ package io.github.stpiwc.tp;
 
 import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.geo.Planar;
-import io.github.stpiwc.iwc.Directions;
+import io.github.stpiwc.iwc.LastHeading;
 import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.matching.MatchStatus;
 import io.github.stpiwc.matching.MatchedPoint;
@@ -46,7 +46,7 @@ public final class TopologyMatcher {
     private final ArrayDeque<Layer> pending = new ArrayDeque<>();
     private Layer last;
     private GpsFix previousFix;
-    private double headingRad = Double.NaN;
+    private final LastHeading heading = new LastHeading();
     private int received;
     private int restarts;
 
@@ -133,12 +133,7 @@ public final class TopologyMatcher {
             leader.followers.add(f);
             return List.of();
         }
-        if (previousFix != null) {
-            double h = Directions.bearingRad(previousFix, fix);
-            if (!Double.isNaN(h)) {
-                headingRad = h;
-            }
-        }
+        heading.update(previousFix, fix);
         double moved = previousFix == null ? 0 : LocalFrame.distanceM(previousFix.latDeg(), previousFix.lonDeg(),
                 fix.latDeg(), fix.lonDeg());
         State[] states = candidates(fix, moved);
@@ -287,6 +282,7 @@ public final class TopologyMatcher {
         double dLat = r / LocalFrame.METRES_PER_DEG_LAT;
         double dLon = r / f.metresPerDegLon();
         List<State> out = new ArrayList<>();
+        double headingRad = heading.rad();
         double kappa = Double.isNaN(headingRad) ? 0 : p.headingWeight() * Math.min(1, movedM / HEADING_FULL_WEIGHT_M);
         network.visitSegments(fix.lonDeg() - dLon, fix.latDeg() - dLat, fix.lonDeg() + dLon, fix.latDeg() + dLat,
                 stp.index(), e -> {

@@ -4,6 +4,7 @@ import static io.github.stpiwc.Plane.fix;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import io.github.stpiwc.Plane;
+import io.github.stpiwc.matching.NearestRoadMatcher;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
@@ -99,8 +100,12 @@ class RouteJudgeTest {
         for (GpsFix f : fixes) {
             nearest[f.index()] = judge.nearestTrueSegment(f);
         }
-        VariantScore s = Evaluator.score("t", "x", judge, nearest, fixes,
-                new RoadEdge[] {way(10), way(20), null, null}, new long[4], new java.util.ArrayList<>());
+        RoadEdge[] chosen = {way(10), way(20), null, null};
+        List<NearestRoadMatcher.Snap> choices = new java.util.ArrayList<>();
+        for (int i = 0; i < fixes.length; i++) {
+            choices.add(new NearestRoadMatcher.Snap(fixes[i], chosen[i], 0));
+        }
+        VariantScore s = Evaluator.score("t", "x", judge, nearest, choices, new java.util.ArrayList<>());
         assertEquals(3, s.judged());
         assertEquals(1, s.unjudged());
         assertEquals(2, s.unmatched());
