@@ -19,6 +19,7 @@
     <jts.version>1.20.0</jts.version>
     <commons-csv.version>1.14.1</commons-csv.version>
     <jackson.version>2.23.0</jackson.version>
+    <fastdoubleparser.version>2.0.1</fastdoubleparser.version>
     <progressbar.version>0.10.2</progressbar.version>
     <junit.version>5.14.2</junit.version>
     <!-- JUnit tags the default test run leaves out; the browser profile runs only the browser tests -->
@@ -68,6 +69,11 @@
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
       <version>${jackson.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>ch.randelshofer</groupId>
+      <artifactId>fastdoubleparser</artifactId>
+      <version>${fastdoubleparser.version}</version>
     </dependency>
     <dependency>
       <groupId>me.tongfei</groupId>
@@ -141,6 +147,10 @@
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>io.github.stpiwc.cli.Main</mainClass>
+                  <!-- libraries such as the double parser ship faster classes for Java 17 -->
+                  <manifestEntries>
+                    <Multi-Release>true</Multi-Release>
+                  </manifestEntries>
                 </transformer>
               </transformers>
               <filters>

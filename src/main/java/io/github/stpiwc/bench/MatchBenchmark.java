@@ -34,14 +34,15 @@ public final class MatchBenchmark {
     /**
      * How much to measure.
      *
-     * @param loadRuns        times the map is loaded (the best run is reported)
+     * @param loadRuns        times the map is loaded, each right after a bare SAX pass (the best of each
+     *                        is reported, and the median of the paired ratios)
      * @param warmupPasses    passes over the trip before measuring, per variant
      * @param measuredPasses  measured passes over the trip, per variant
      * @param fullScanPoints  points matched with the full scan, per variant (it is slow)
      */
     public record Settings(int loadRuns, int warmupPasses, int measuredPasses, int fullScanPoints) {
         public static Settings defaults() {
-            return new Settings(3, 5, 10, 300);
+            return new Settings(5, 5, 10, 300);
         }
     }
 
@@ -62,12 +63,15 @@ public final class MatchBenchmark {
      * @param mapBytes       size of the map file [bytes]
      * @param loadS          best time to load the map into a network [s]
      * @param saxOnlyS       best time of a SAX pass over the same file that builds nothing [s]
+     * @param pairedRatio    median over the runs of a load's time over the time of the SAX pass just
+     *                       before it: steadier than the ratio of the bests on a machine whose speed drifts
      * @param heapAfterLoadMb heap in use after loading, after a full GC, the network still held [MB]
      * @param segments       segments of the network
      * @param points         points of the trip
      * @param variants       per variant
      */
-    public record Figures(long mapBytes, double loadS, double saxOnlyS, double heapAfterLoadMb, int segments,
+    public record Figures(long mapBytes, double loadS, double saxOnlyS, double pairedRatio, double heapAfterLoadMb,
+                          int segments,
                           int points, Map<Variant, VariantFigures> variants) {
 
         /** Load throughput [MB/s, 10^6 bytes]. */
@@ -85,15 +89,22 @@ public final class MatchBenchmark {
         long bytes = Files.size(osm);
         double sax = Double.POSITIVE_INFINITY;
         double load = Double.POSITIVE_INFINITY;
+        double[] ratios = new double[settings.loadRuns()];
         RoadNetwork network = null;
         for (int i = 0; i < settings.loadRuns(); i++) {
             // no forced GC before a load: it would shrink the heap and make the load pay for regrowing it
-            sax = Math.min(sax, saxOnlySeconds(osm));
             network = null;
+            double s = saxOnlySeconds(osm);
             long t0 = System.nanoTime();
             network = new OsmReader(profile).read(osm);
-            load = Math.min(load, (System.nanoTime() - t0) / 1e9);
+            double l = (System.nanoTime() - t0) / 1e9;
+            sax = Math.min(sax, s);
+            load = Math.min(load, l);
+            ratios[i] = l / s;
         }
+        Arrays.sort(ratios);
+        int n = ratios.length;
+        double pairedRatio = n % 2 == 1 ? ratios[n / 2] : (ratios[n / 2 - 1] + ratios[n / 2]) / 2;
         gc();
         Runtime rt = Runtime.getRuntime();
         double heapMb = (rt.totalMemory() - rt.freeMemory()) / 1e6;
@@ -102,7 +113,7 @@ public final class MatchBenchmark {
         for (Variant v : variants) {
             out.put(v, measure(network, trip, options, scan, v, settings));
         }
-        return new Figures(bytes, load, sax, heapMb, network.edges().size(), trip.size(), out);
+        return new Figures(bytes, load, sax, pairedRatio, heapMb, network.edges().size(), trip.size(), out);
     }
 
     private static VariantFigures measure(RoadNetwork network, Trajectory trip, MatchOptions indexed,

@@ -43,8 +43,9 @@ final class BenchCommand implements Callable<Integer> {
     @Option(names = "--json", paramLabel = "FILE", description = "Also write the figures as JSON.")
     Path json;
 
-    @Option(names = "--load-runs", paramLabel = "N", defaultValue = "3",
-            description = "Times the map is loaded; the best is reported (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--load-runs", paramLabel = "N", defaultValue = "5",
+            description = "Times the map is loaded, each right after a bare SAX pass; the best of each is reported, "
+                    + "and the median ratio of the pairs (default: ${DEFAULT-VALUE}).")
     int loadRuns;
 
     @Option(names = "--warmup", paramLabel = "N", defaultValue = "5",
@@ -79,8 +80,9 @@ final class BenchCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "map %s: %.1f MB, %d segments; trip %s: %d points; Java %s, GC %s%n", osm,
                 f.mapBytes() / 1e6, f.segments(), trip, f.points(), Runtime.version(), collectors());
-        out.printf(Locale.ROOT, "load: %.3f s, %.1f MB/s; bare SAX pass %.3f s (load / SAX = %.2f); heap after load "
-                + "%.1f MB%n", f.loadS(), f.loadMbPerS(), f.saxOnlyS(), f.loadS() / f.saxOnlyS(), f.heapAfterLoadMb());
+        out.printf(Locale.ROOT, "load: %.3f s, %.1f MB/s; bare SAX pass %.3f s (load / SAX = %.2f, median of %d paired "
+                + "runs %.2f); heap after load %.1f MB%n", f.loadS(), f.loadMbPerS(), f.saxOnlyS(),
+                f.loadS() / f.saxOnlyS(), loadRuns, f.pairedRatio(), f.heapAfterLoadMb());
         out.println("| variant | points/s | p50 us | p99 us | full-scan points/s | index / full scan |");
         out.println("|---|---|---|---|---|---|");
         for (Map.Entry<Variant, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {
@@ -114,6 +116,7 @@ final class BenchCommand implements Callable<Integer> {
             g.writeNumberField("load_s", f.loadS());
             g.writeNumberField("load_mb_per_s", f.loadMbPerS());
             g.writeNumberField("sax_only_s", f.saxOnlyS());
+            g.writeNumberField("load_to_sax_paired_median", f.pairedRatio());
             g.writeNumberField("heap_after_load_mb", f.heapAfterLoadMb());
             g.writeObjectFieldStart("variants");
             for (Map.Entry<Variant, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {

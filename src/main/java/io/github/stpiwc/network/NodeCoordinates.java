@@ -3,8 +3,8 @@ package io.github.stpiwc.network;
 import java.util.Arrays;
 
 /**
- * The coordinates of every node of an extract, in primitive arrays (24 bytes a node, and the graph
- * vertex once one is made for the node), looked up by
+ * The coordinates of every node of an extract, in primitive arrays (28 bytes a node: id, latitude,
+ * longitude and the index of its graph vertex once the node is used by a segment), looked up by
  * OSM id with a binary search. OSM files list nodes by ascending id; when one does not, the arrays
  * are sorted once, on the first look-up.
  */
@@ -13,7 +13,8 @@ final class NodeCoordinates {
     private long[] ids = new long[1024];
     private double[] lat = new double[1024];
     private double[] lon = new double[1024];
-    private RoadNode[] vertex = new RoadNode[1024];
+    /** The vertex index of a slot plus one; 0 while the node is not a vertex. */
+    private int[] vertexPlusOne = new int[1024];
     private int size;
     private boolean sorted = true;
 
@@ -23,7 +24,7 @@ final class NodeCoordinates {
             ids = Arrays.copyOf(ids, n);
             lat = Arrays.copyOf(lat, n);
             lon = Arrays.copyOf(lon, n);
-            vertex = Arrays.copyOf(vertex, n);
+            vertexPlusOne = Arrays.copyOf(vertexPlusOne, n);
         }
         if (size > 0 && id <= ids[size - 1]) {
             sorted = false;
@@ -39,7 +40,14 @@ final class NodeCoordinates {
         if (!sorted) {
             sort();
         }
-        int i = Arrays.binarySearch(ids, 0, size, id);
+        int i;
+        // OSM ids are often dense: first try the slot the id would have if they were
+        long guess = id - ids[0];
+        if (guess >= 0 && guess < size && ids[(int) guess] == id) {
+            i = (int) guess;
+        } else {
+            i = Arrays.binarySearch(ids, 0, size, id);
+        }
         if (i < 0) {
             return -1;
         }
@@ -57,13 +65,13 @@ final class NodeCoordinates {
         return lon[slot];
     }
 
-    /** The graph vertex made for a slot, or null. */
-    RoadNode vertex(int slot) {
-        return vertex[slot];
+    /** The index of the graph vertex of a slot, or -1 when the node is not (yet) a vertex. */
+    int vertex(int slot) {
+        return vertexPlusOne[slot] - 1;
     }
 
-    void setVertex(int slot, RoadNode n) {
-        vertex[slot] = n;
+    void setVertex(int slot, int vertexIndex) {
+        vertexPlusOne[slot] = vertexIndex + 1;
     }
 
     private void sort() {
@@ -76,17 +84,17 @@ final class NodeCoordinates {
         long[] i2 = new long[ids.length];
         double[] la2 = new double[ids.length];
         double[] lo2 = new double[ids.length];
-        RoadNode[] v2 = new RoadNode[ids.length];
+        int[] v2 = new int[ids.length];
         for (int k = 0; k < size; k++) {
             i2[k] = ids[order[k]];
             la2[k] = lat[order[k]];
             lo2[k] = lon[order[k]];
-            v2[k] = vertex[order[k]];
+            v2[k] = vertexPlusOne[order[k]];
         }
         ids = i2;
         lat = la2;
         lon = lo2;
-        vertex = v2;
+        vertexPlusOne = v2;
         sorted = true;
     }
 }

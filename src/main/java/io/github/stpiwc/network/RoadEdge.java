@@ -1,10 +1,14 @@
 package io.github.stpiwc.network;
 
+import org.jgrapht.graph.DefaultEdge;
+
 /**
  * A road segment: the edge between two consecutive nodes of a kept OSM way (spec section 2).
- * Equality is identity, as JGraphT needs for the parallel edges of a {@code Multigraph}.
+ * Equality is identity, as JGraphT needs for the parallel edges of a {@code Multigraph}. It is a
+ * {@link DefaultEdge} so that the graph keeps its ends in the segment itself rather than in an
+ * object of its own for each segment.
  */
-public final class RoadEdge {
+public final class RoadEdge extends DefaultEdge {
 
     private final int index;
     private final long wayId;

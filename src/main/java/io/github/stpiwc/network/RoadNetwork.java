@@ -32,11 +32,17 @@ public final class RoadNetwork {
      */
     public RoadNetwork(Multigraph<RoadNode, RoadEdge> graph, List<RoadNode> nodes, List<RoadEdge> edges,
                        String profile) {
+        this(graph, nodes, edges, profile, SegmentGrid.of(nodes, edges));
+    }
+
+    /** The same, with the grid of the segments already built. */
+    RoadNetwork(Multigraph<RoadNode, RoadEdge> graph, List<RoadNode> nodes, List<RoadEdge> edges, String profile,
+                SegmentGrid grid) {
         this.graph = graph;
         this.nodes = Collections.unmodifiableList(nodes);
         this.edges = Collections.unmodifiableList(edges);
         this.profile = profile;
-        this.grid = new SegmentGrid(this.edges);
+        this.grid = grid;
     }
 
     private STRtree strTree() {
@@ -94,7 +100,7 @@ public final class RoadNetwork {
                     visitor.accept(e);
                 }
             }
-            case GRID -> grid.query(minLon, minLat, maxLon, maxLat, visitor);
+            case GRID -> grid.query(minLon, minLat, maxLon, maxLat, edges, visitor);
             case STRTREE -> {
                 if (!edges.isEmpty()) {
                     strTree().query(new Envelope(minLon, maxLon, minLat, maxLat),

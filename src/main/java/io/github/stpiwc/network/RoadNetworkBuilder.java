@@ -1,12 +1,15 @@
 package io.github.stpiwc.network;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.ThreadPoolExecutor;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.Future;
 import org.jgrapht.graph.Multigraph;
 
@@ -15,9 +18,11 @@ import org.jgrapht.graph.Multigraph;
  * nodes; a way is cut where it references an unknown node, and a repeated node splits it (no
  * self-loops). Only nodes used by a segment become vertices.
  *
- * <p>The JGraphT graph is filled on a writer thread, in batches handed over as ways arrive, so
- * that a reader that streams a file overlaps parsing with building the graph; {@link #build}
- * waits for it. One builder is fed from one thread.
+ * <p>The thread that feeds the builder only decides: which nodes become vertices and which pairs
+ * become segments, written to primitive arrays, from which it also builds the spatial grid. A
+ * writer thread makes the {@link RoadNode} and {@link RoadEdge} objects and fills the JGraphT graph,
+ * in batches handed over as ways arrive, so that a reader that streams a file overlaps parsing with
+ * building the graph; {@link #build} waits for it. One builder is fed from one thread.
  */
 public final class RoadNetworkBuilder {
 
@@ -26,13 +31,33 @@ public final class RoadNetworkBuilder {
 
     private final NodeCoordinates coordinates = new NodeCoordinates();
     private final Map<String, String> highways = new HashMap<>();
+
+    // what the feeding thread has decided; the writer reads entries below a hand-over's bounds only
+    private long[] vertexOsmId = new long[1024];
+    private double[] vertexLat = new double[1024];
+    private double[] vertexLon = new double[1024];
+    private int vertexCount;
+    private int[] segmentFirst = new int[1024];
+    private int[] segmentSecond = new int[1024];
+    private int[] segmentPosition = new int[1024];
+    private int[] segmentWay = new int[1024];
+    private int segmentCount;
+    private long[] wayIds = new long[256];
+    private String[] wayHighway = new String[256];
+    private String[] wayName = new String[256];
+    private Oneway[] wayOneway = new Oneway[256];
+    private int wayCount;
+    private int handedVertices;
+    private int handedSegments;
+    private int[] slots = new int[64];
+
+    // the writer's side
     private final Multigraph<RoadNode, RoadEdge> graph = new Multigraph<>(null, null, false);
     private final List<RoadNode> nodes = new ArrayList<>();
     private final List<RoadEdge> edges = new ArrayList<>();
-    private List<RoadNode> newVertices = new ArrayList<>();
-    private List<RoadEdge> newEdges = new ArrayList<>();
     private ExecutorService writer;
-    private Future<?> written;
+    private final List<Future<?>> written = new ArrayList<>();
+
     private final List<DeferredWay> deferred = new ArrayList<>();
     private WayOrigin firstWithoutSegment;
     private long waysCut;
@@ -54,36 +79,30 @@ public final class RoadNetworkBuilder {
      * @param refs    its node ids in way order
      */
     public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long... refs) {
-        return way(wayId, highway, name, oneway, refs, 0, 0);
+        return way(wayId, highway, name, oneway, refs, refs.length, 0, 0);
     }
 
     /**
-     * The same, for a way read from a file at the given line and column: where the way yields no
-     * segment, {@link #firstWayWithoutSegment()} names that place.
+     * The same, for a way read from a file at the given line and column, whose node ids are the
+     * first {@code refCount} entries of {@code refs} (the array is not kept): where the way yields
+     * no segment, {@link #firstWayWithoutSegment()} names that place.
      */
-    public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long[] refs, long line,
-                                  long column) {
-        int[] slots = slotsOf(refs);
-        if (slots == null) {
-            // a node perhaps listed later in the file: decided when the network is built
-            deferred.add(new DeferredWay(highway, name, oneway, refs.clone(),
-                    new WayOrigin(wayId, refs.length, line, column)));
-            return this;
+    public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long[] refs, int refCount,
+                                  long line, long column) {
+        if (slots.length < refCount) {
+            slots = new int[Math.max(refCount, 2 * slots.length)];
         }
-        addWay(wayId, highway, name, oneway, refs, slots, line, column);
-        return this;
-    }
-
-    /** The slots of every node of a way, or null when one is not known (yet). */
-    private int[] slotsOf(long[] refs) {
-        int[] slots = new int[refs.length];
-        for (int i = 0; i < refs.length; i++) {
+        for (int i = 0; i < refCount; i++) {
             slots[i] = coordinates.slotOf(refs[i]);
             if (slots[i] < 0) {
-                return null;
+                // a node perhaps listed later in the file: decided when the network is built
+                deferred.add(new DeferredWay(highway, name, oneway, Arrays.copyOf(refs, refCount),
+                        new WayOrigin(wayId, refCount, line, column)));
+                return this;
             }
         }
-        return slots;
+        addWay(wayId, highway, name, oneway, refs, refCount, line, column);
+        return this;
     }
 
     /**
@@ -106,13 +125,15 @@ public final class RoadNetworkBuilder {
         return firstWithoutSegment;
     }
 
-    /** Adds a way's segments; {@code slots[i]} is the slot of node i, -1 when missing (the way is cut). */
-    private void addWay(long wayId, String highway, String name, Oneway oneway, long[] refs, int[] slots, long line,
+    /**
+     * Adds a way's segments; {@code slots[i]} holds the slot of its node i, -1 when the node is
+     * missing (the way is cut there).
+     */
+    private void addWay(long wayId, String highway, String name, Oneway oneway, long[] refs, int refCount, long line,
                         long column) {
         boolean cut = false;
-        int before = edges.size();
-        String sharedHighway = highways.computeIfAbsent(highway, h -> h);
-        for (int i = 0; i + 1 < refs.length; i++) {
+        int before = segmentCount;
+        for (int i = 0; i + 1 < refCount; i++) {
             int a = slots[i];
             int b = slots[i + 1];
             if (a < 0 || b < 0) {
@@ -122,35 +143,72 @@ public final class RoadNetworkBuilder {
             if (refs[i] == refs[i + 1]) {
                 continue;
             }
-            RoadNode na = vertex(refs[i], a);
-            RoadNode nb = vertex(refs[i + 1], b);
-            RoadEdge e = new RoadEdge(edges.size(), wayId, i, na, nb, sharedHighway, name, oneway);
-            edges.add(e);
-            newEdges.add(e);
+            if (segmentCount == before) {
+                addWayTags(wayId, highway, name, oneway);
+            }
+            addSegment(vertex(refs[i], a), vertex(refs[i + 1], b), i);
         }
-        if (newEdges.size() >= BATCH) {
+        if (segmentCount - handedSegments >= BATCH) {
             handOver();
         }
         if (cut) {
             waysCut++;
         }
-        if (edges.size() == before) {
+        if (segmentCount == before) {
             waysWithoutSegment++;
             if (firstWithoutSegment == null) {
-                firstWithoutSegment = new WayOrigin(wayId, refs.length, line, column);
+                firstWithoutSegment = new WayOrigin(wayId, refCount, line, column);
             }
         }
     }
 
-    private RoadNode vertex(long osmId, int slot) {
-        RoadNode n = coordinates.vertex(slot);
-        if (n == null) {
-            n = new RoadNode(nodes.size(), osmId, coordinates.lat(slot), coordinates.lon(slot));
-            coordinates.setVertex(slot, n);
-            nodes.add(n);
-            newVertices.add(n);
+    private void addWayTags(long wayId, String highway, String name, Oneway oneway) {
+        if (wayCount == wayIds.length) {
+            int n = 2 * wayCount;
+            wayIds = Arrays.copyOf(wayIds, n);
+            wayHighway = Arrays.copyOf(wayHighway, n);
+            wayName = Arrays.copyOf(wayName, n);
+            wayOneway = Arrays.copyOf(wayOneway, n);
         }
-        return n;
+        wayIds[wayCount] = wayId;
+        wayHighway[wayCount] = highways.computeIfAbsent(highway, h -> h);
+        wayName[wayCount] = name;
+        wayOneway[wayCount] = oneway;
+        wayCount++;
+    }
+
+    private void addSegment(int first, int second, int position) {
+        if (segmentCount == segmentFirst.length) {
+            int n = 2 * segmentCount;
+            segmentFirst = Arrays.copyOf(segmentFirst, n);
+            segmentSecond = Arrays.copyOf(segmentSecond, n);
+            segmentPosition = Arrays.copyOf(segmentPosition, n);
+            segmentWay = Arrays.copyOf(segmentWay, n);
+        }
+        segmentFirst[segmentCount] = first;
+        segmentSecond[segmentCount] = second;
+        segmentPosition[segmentCount] = position;
+        segmentWay[segmentCount] = wayCount - 1;
+        segmentCount++;
+    }
+
+    /** The vertex index of a node, made a vertex on its first use by a segment. */
+    private int vertex(long osmId, int slot) {
+        int v = coordinates.vertex(slot);
+        if (v < 0) {
+            if (vertexCount == vertexOsmId.length) {
+                int n = 2 * vertexCount;
+                vertexOsmId = Arrays.copyOf(vertexOsmId, n);
+                vertexLat = Arrays.copyOf(vertexLat, n);
+                vertexLon = Arrays.copyOf(vertexLon, n);
+            }
+            v = vertexCount++;
+            vertexOsmId[v] = osmId;
+            vertexLat[v] = coordinates.lat(slot);
+            vertexLon[v] = coordinates.lon(slot);
+            coordinates.setVertex(slot, v);
+        }
+        return v;
     }
 
     /** Ways cut at one or more unknown nodes so far (final once {@link #build} has run). */
@@ -165,57 +223,122 @@ public final class RoadNetworkBuilder {
 
     /** Segments so far. */
     public int segmentCount() {
-        return edges.size();
+        return segmentCount;
     }
 
     /** Vertices so far. */
     public int nodeCount() {
-        return nodes.size();
+        return vertexCount;
     }
 
-    /** Hands the vertices and segments made since the last hand-over to the graph writer. */
+    /**
+     * Hands the vertices and segments decided since the last hand-over to the graph writer. The
+     * task holds the arrays of this moment: entries below its bounds were written before it was
+     * submitted and are never written again, so the writer reads them safely while this thread
+     * appends further entries or moves on to larger arrays.
+     */
     private void handOver() {
-        if (newEdges.isEmpty() && newVertices.isEmpty()) {
+        if (segmentCount == handedSegments && vertexCount == handedVertices) {
             return;
         }
         if (writer == null) {
-            writer = Executors.newSingleThreadExecutor(r -> {
-                Thread t = new Thread(r, "road-graph-writer");
-                t.setDaemon(true);
-                return t;
-            });
+            // one thread runs the batches in order; it ends when idle, should a read fail and never build
+            ThreadPoolExecutor single = new ThreadPoolExecutor(1, 1, 1, TimeUnit.SECONDS, new LinkedBlockingQueue<>(),
+                    r -> {
+                        Thread t = new Thread(r, "road-graph-writer");
+                        t.setDaemon(true);
+                        return t;
+                    });
+            single.allowCoreThreadTimeOut(true);
+            writer = single;
         }
-        List<RoadNode> vs = newVertices;
-        List<RoadEdge> es = newEdges;
-        newVertices = new ArrayList<>();
-        newEdges = new ArrayList<>();
-        // the single writer runs batches in order: a segment's vertices are always added before it
-        written = writer.submit(() -> {
-            for (RoadNode v : vs) {
-                graph.addVertex(v);
+        Batch batch = new Batch(handedVertices, vertexCount, vertexOsmId, vertexLat, vertexLon, handedSegments,
+                segmentCount, segmentFirst, segmentSecond, segmentPosition, segmentWay, wayIds, wayHighway, wayName,
+                wayOneway);
+        handedVertices = vertexCount;
+        handedSegments = segmentCount;
+        // the single writer runs batches in order: a segment's vertices are always made before it
+        written.add(writer.submit(batch::write));
+    }
+
+    /** Vertices {@code [fromVertex, toVertex)} and segments {@code [fromSegment, toSegment)}, for the writer. */
+    private final class Batch {
+        private final int fromVertex;
+        private final int toVertex;
+        private final long[] osmId;
+        private final double[] lat;
+        private final double[] lon;
+        private final int fromSegment;
+        private final int toSegment;
+        private final int[] first;
+        private final int[] second;
+        private final int[] position;
+        private final int[] way;
+        private final long[] wayId;
+        private final String[] highway;
+        private final String[] name;
+        private final Oneway[] oneway;
+
+        Batch(int fromVertex, int toVertex, long[] osmId, double[] lat, double[] lon, int fromSegment, int toSegment,
+              int[] first, int[] second, int[] position, int[] way, long[] wayId, String[] highway, String[] name,
+              Oneway[] oneway) {
+            this.fromVertex = fromVertex;
+            this.toVertex = toVertex;
+            this.osmId = osmId;
+            this.lat = lat;
+            this.lon = lon;
+            this.fromSegment = fromSegment;
+            this.toSegment = toSegment;
+            this.first = first;
+            this.second = second;
+            this.position = position;
+            this.way = way;
+            this.wayId = wayId;
+            this.highway = highway;
+            this.name = name;
+            this.oneway = oneway;
+        }
+
+        void write() {
+            for (int v = fromVertex; v < toVertex; v++) {
+                RoadNode n = new RoadNode(v, osmId[v], lat[v], lon[v]);
+                nodes.add(n);
+                graph.addVertex(n);
             }
-            for (RoadEdge e : es) {
-                graph.addEdge(e.first(), e.second(), e);
+            for (int s = fromSegment; s < toSegment; s++) {
+                int w = way[s];
+                RoadNode a = nodes.get(first[s]);
+                RoadNode b = nodes.get(second[s]);
+                RoadEdge e = new RoadEdge(s, wayId[w], position[s], a, b, highway[w], name[w], oneway[w]);
+                edges.add(e);
+                graph.addEdge(a, b, e);
             }
-        });
+        }
     }
 
     /** The network of the ways added, with its spatial index built. */
     public RoadNetwork build(String profile) {
         for (DeferredWay w : deferred) {
-            int[] slots = new int[w.refs.length];
-            for (int i = 0; i < slots.length; i++) {
+            int n = w.refs.length;
+            if (slots.length < n) {
+                slots = new int[n];
+            }
+            for (int i = 0; i < n; i++) {
                 slots[i] = coordinates.slotOf(w.refs[i]);
             }
-            addWay(w.origin.wayId(), w.highway, w.name, w.oneway, w.refs, slots, w.origin.line(), w.origin.column());
+            addWay(w.origin.wayId(), w.highway, w.name, w.oneway, w.refs, n, w.origin.line(), w.origin.column());
         }
         deferred.clear();
         handOver();
-        // the spatial index is built here while the writer finishes the graph
-        RoadNetwork network = new RoadNetwork(graph, nodes, edges, profile);
+        // the grid is built from the arrays here while the writer finishes the graph
+        SegmentGrid grid = new SegmentGrid(segmentCount, Arrays.copyOf(segmentFirst, segmentCount),
+                Arrays.copyOf(segmentSecond, segmentCount), Arrays.copyOf(vertexLat, vertexCount),
+                Arrays.copyOf(vertexLon, vertexCount));
         if (writer != null) {
             try {
-                written.get();
+                for (Future<?> batch : written) {
+                    batch.get();
+                }
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
                 throw new IllegalStateException("interrupted while building the road graph", e);
@@ -226,6 +349,6 @@ public final class RoadNetworkBuilder {
                 writer = null;
             }
         }
-        return network;
+        return new RoadNetwork(graph, nodes, edges, profile, grid);
     }
 }

@@ -5,10 +5,11 @@ import java.util.List;
 import java.util.function.Consumer;
 
 /**
- * A uniform grid over the segments' bounding boxes, in degrees, held in two int arrays (cell starts
- * and the segment indices of each cell, compressed row storage): built in linear time with no
- * object per segment. A query visits each segment once, in the first cell where its box and the
- * query box overlap, so it needs no per-query state and is safe to share between threads.
+ * A uniform grid over the segments' bounding boxes, in degrees, held in int arrays (cell starts
+ * and the segment indices of each cell, compressed row storage) over the segments' end vertices and
+ * the vertices' coordinates, also in primitive arrays: built in linear time without touching a
+ * segment object. A query visits each segment once, in the first cell where its box and the query
+ * box overlap, so it needs no per-query state and is safe to share between threads.
  */
 final class SegmentGrid {
 
@@ -18,7 +19,12 @@ final class SegmentGrid {
     /** The grid holds at most this many cells. */
     private static final long MAX_CELLS = 1 << 22;
 
-    private final List<RoadEdge> edges;
+    /** Segment i joins vertices {@code first[i]} and {@code second[i]}. */
+    private final int[] first;
+    private final int[] second;
+    /** Vertex coordinates [deg], by vertex index. */
+    private final double[] lat;
+    private final double[] lon;
     private final double minLon;
     private final double minLat;
     private final double cellLon;
@@ -28,26 +34,55 @@ final class SegmentGrid {
     private final int[] cellStart;
     private final int[] items;
 
-    SegmentGrid(List<RoadEdge> edges) {
-        this.edges = edges;
+    /** The grid of the segments of a network, read from its lists. */
+    static SegmentGrid of(List<RoadNode> nodes, List<RoadEdge> edges) {
+        double[] lat = new double[nodes.size()];
+        double[] lon = new double[nodes.size()];
+        for (RoadNode n : nodes) {
+            lat[n.index()] = n.latDeg();
+            lon[n.index()] = n.lonDeg();
+        }
+        int[] first = new int[edges.size()];
+        int[] second = new int[edges.size()];
+        for (RoadEdge e : edges) {
+            first[e.index()] = e.first().index();
+            second[e.index()] = e.second().index();
+        }
+        return new SegmentGrid(edges.size(), first, second, lat, lon);
+    }
+
+    /**
+     * @param segments how many segments: the first entries of {@code first} and {@code second}
+     * @param first    the vertex each segment starts at (arrays may be longer than needed)
+     * @param second   the vertex each segment ends at
+     * @param lat      latitude of each vertex [deg]
+     * @param lon      longitude of each vertex [deg]
+     */
+    SegmentGrid(int segments, int[] first, int[] second, double[] lat, double[] lon) {
+        this.first = first;
+        this.second = second;
+        this.lat = lat;
+        this.lon = lon;
         double x0 = Double.POSITIVE_INFINITY;
         double y0 = Double.POSITIVE_INFINITY;
         double x1 = Double.NEGATIVE_INFINITY;
         double y1 = Double.NEGATIVE_INFINITY;
-        for (RoadEdge e : edges) {
-            x0 = Math.min(x0, Math.min(e.first().lonDeg(), e.second().lonDeg()));
-            x1 = Math.max(x1, Math.max(e.first().lonDeg(), e.second().lonDeg()));
-            y0 = Math.min(y0, Math.min(e.first().latDeg(), e.second().latDeg()));
-            y1 = Math.max(y1, Math.max(e.first().latDeg(), e.second().latDeg()));
+        for (int s = 0; s < segments; s++) {
+            int a = first[s];
+            int b = second[s];
+            x0 = Math.min(x0, Math.min(lon[a], lon[b]));
+            x1 = Math.max(x1, Math.max(lon[a], lon[b]));
+            y0 = Math.min(y0, Math.min(lat[a], lat[b]));
+            y1 = Math.max(y1, Math.max(lat[a], lat[b]));
         }
-        if (edges.isEmpty()) {
+        if (segments == 0) {
             x0 = y0 = x1 = y1 = 0;
         }
         LocalFrame centre = LocalFrame.at((y0 + y1) / 2, (x0 + x1) / 2);
         double widthM = Math.max(1, (x1 - x0) * centre.metresPerDegLon());
         double heightM = Math.max(1, (y1 - y0) * LocalFrame.METRES_PER_DEG_LAT);
         // about one segment a cell
-        double cellM = Math.sqrt(widthM * heightM / Math.max(1, edges.size()));
+        double cellM = Math.sqrt(widthM * heightM / Math.max(1, segments));
         cellM = Math.max(MIN_CELL_M, Math.min(MAX_CELL_M, cellM));
         while ((long) (widthM / cellM + 1) * (long) (heightM / cellM + 1) > MAX_CELLS) {
             cellM *= 2;
@@ -58,48 +93,67 @@ final class SegmentGrid {
         this.cellLat = cellM / LocalFrame.METRES_PER_DEG_LAT;
         this.cols = (int) ((x1 - x0) / cellLon) + 1;
         this.rows = (int) ((y1 - y0) / cellLat) + 1;
-        int[] count = new int[cols * rows + 1];
-        for (RoadEdge e : edges) {
-            forEachCell(e, cell -> count[cell + 1]++);
+        int cells = cols * rows;
+        int[] count = new int[cells + 1];
+        for (int s = 0; s < segments; s++) {
+            int cx0 = col(minLon(s));
+            int cx1 = col(maxLon(s));
+            int cy1 = row(maxLat(s));
+            for (int cy = row(minLat(s)); cy <= cy1; cy++) {
+                for (int cx = cx0; cx <= cx1; cx++) {
+                    count[cy * cols + cx + 1]++;
+                }
+            }
         }
-        for (int i = 0; i < cols * rows; i++) {
+        for (int i = 0; i < cells; i++) {
             count[i + 1] += count[i];
         }
         this.cellStart = count.clone();
-        this.items = new int[count[cols * rows]];
+        this.items = new int[count[cells]];
         int[] fill = count;
-        for (RoadEdge e : edges) {
-            forEachCell(e, cell -> items[fill[cell]++] = e.index());
-        }
-    }
-
-    @FunctionalInterface
-    private interface CellVisitor {
-        void visit(int cell);
-    }
-
-    private void forEachCell(RoadEdge e, CellVisitor v) {
-        int cx0 = col(Math.min(e.first().lonDeg(), e.second().lonDeg()));
-        int cx1 = col(Math.max(e.first().lonDeg(), e.second().lonDeg()));
-        int cy0 = row(Math.min(e.first().latDeg(), e.second().latDeg()));
-        int cy1 = row(Math.max(e.first().latDeg(), e.second().latDeg()));
-        for (int cy = cy0; cy <= cy1; cy++) {
-            for (int cx = cx0; cx <= cx1; cx++) {
-                v.visit(cy * cols + cx);
+        for (int s = 0; s < segments; s++) {
+            int cx0 = col(minLon(s));
+            int cx1 = col(maxLon(s));
+            int cy1 = row(maxLat(s));
+            for (int cy = row(minLat(s)); cy <= cy1; cy++) {
+                for (int cx = cx0; cx <= cx1; cx++) {
+                    items[fill[cy * cols + cx]++] = s;
+                }
             }
         }
     }
 
-    private int col(double lon) {
-        return Math.max(0, Math.min(cols - 1, (int) Math.floor((lon - minLon) / cellLon)));
+    private double minLon(int s) {
+        return Math.min(lon[first[s]], lon[second[s]]);
     }
 
-    private int row(double lat) {
-        return Math.max(0, Math.min(rows - 1, (int) Math.floor((lat - minLat) / cellLat)));
+    private double maxLon(int s) {
+        return Math.max(lon[first[s]], lon[second[s]]);
     }
 
-    /** Visits each segment whose bounding box meets the query box (degrees) once. */
-    void query(double qMinLon, double qMinLat, double qMaxLon, double qMaxLat, Consumer<RoadEdge> visitor) {
+    private double minLat(int s) {
+        return Math.min(lat[first[s]], lat[second[s]]);
+    }
+
+    private double maxLat(int s) {
+        return Math.max(lat[first[s]], lat[second[s]]);
+    }
+
+    private int col(double lonDeg) {
+        return Math.max(0, Math.min(cols - 1, (int) Math.floor((lonDeg - minLon) / cellLon)));
+    }
+
+    private int row(double latDeg) {
+        return Math.max(0, Math.min(rows - 1, (int) Math.floor((latDeg - minLat) / cellLat)));
+    }
+
+    /**
+     * Visits each segment whose bounding box meets the query box (degrees) once.
+     *
+     * @param edges the segments, at their indices
+     */
+    void query(double qMinLon, double qMinLat, double qMaxLon, double qMaxLat, List<RoadEdge> edges,
+               Consumer<RoadEdge> visitor) {
         if (qMaxLon < qMinLon || qMaxLat < qMinLat) {
             return;
         }
@@ -111,17 +165,17 @@ final class SegmentGrid {
             for (int cx = qx0; cx <= qx1; cx++) {
                 int cell = cy * cols + cx;
                 for (int k = cellStart[cell]; k < cellStart[cell + 1]; k++) {
-                    RoadEdge e = edges.get(items[k]);
-                    double eMinLon = Math.min(e.first().lonDeg(), e.second().lonDeg());
-                    double eMaxLon = Math.max(e.first().lonDeg(), e.second().lonDeg());
-                    double eMinLat = Math.min(e.first().latDeg(), e.second().latDeg());
-                    double eMaxLat = Math.max(e.first().latDeg(), e.second().latDeg());
+                    int s = items[k];
+                    double eMinLon = minLon(s);
+                    double eMaxLon = maxLon(s);
+                    double eMinLat = minLat(s);
+                    double eMaxLat = maxLat(s);
                     if (eMaxLon < qMinLon || eMinLon > qMaxLon || eMaxLat < qMinLat || eMinLat > qMaxLat) {
                         continue;
                     }
                     // visit in the first cell of the overlap only
                     if (cx == Math.max(qx0, col(eMinLon)) && cy == Math.max(qy0, row(eMinLat))) {
-                        visitor.accept(e);
+                        visitor.accept(edges.get(s));
                     }
                 }
             }

@@ -4,6 +4,7 @@ import io.github.stpiwc.InputException;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNetworkBuilder;
+import ch.randelshofer.fastdoubleparser.JavaDoubleParser;
 import java.io.BufferedInputStream;
 import java.io.EOFException;
 import java.io.FilterInputStream;
@@ -220,7 +221,8 @@ public final class OsmReader {
             }
             double d;
             try {
-                d = Double.parseDouble(v);
+                // the same value as Double.parseDouble, without its garbage per number
+                d = JavaDoubleParser.parseDouble(v);
             } catch (NumberFormatException e) {
                 throw fail("<node> " + key + " is not a number: " + InputException.excerpt(v));
             }
@@ -273,18 +275,16 @@ public final class OsmReader {
                     }
                 }
                 case "tag" -> {
-                    if (inWay) {
-                        String k = a.getValue("k");
-                        String v = a.getValue("v");
-                        if (k != null && v != null) {
-                            switch (k) {
-                                case "highway" -> highway = v;
-                                case "name" -> name = v;
-                                case "oneway" -> onewayTag = v;
-                                case "junction" -> junction = v;
-                                case "area" -> area = v;
-                                default -> {
-                                }
+                    String k = inWay ? a.getValue("k") : null;
+                    if (k != null) {
+                        // the value is read only for the keys the profile looks at
+                        switch (k) {
+                            case "highway" -> highway = valueOr(a, highway);
+                            case "name" -> name = valueOr(a, name);
+                            case "oneway" -> onewayTag = valueOr(a, onewayTag);
+                            case "junction" -> junction = valueOr(a, junction);
+                            case "area" -> area = valueOr(a, area);
+                            default -> {
                             }
                         }
                     }
@@ -294,6 +294,12 @@ public final class OsmReader {
             }
         }
 
+        /** A tag's value, or what was there before when the tag has none. */
+        private static String valueOr(Attributes a, String before) {
+            String v = a.getValue("v");
+            return v != null ? v : before;
+        }
+
         @Override
         public void endElement(String uri, String localName, String qName) {
             if (inWay && "way".equals(qName)) {
@@ -301,7 +307,7 @@ public final class OsmReader {
                 if (profile.keeps(highway, area)) {
                     waysKept++;
                     builder.way(wayId, highway, name == null ? "" : name, onewayOf(highway, onewayTag, junction),
-                            Arrays.copyOf(refs, refCount), wayLine, wayColumn);
+                            refs, refCount, wayLine, wayColumn);
                 }
             }
         }

@@ -25,4 +25,22 @@ class RoadNetworkBuilderTest {
         // node 10 is one vertex shared by both ways
         assertEquals(n.edges().get(0).second(), n.edges().get(1).first());
     }
+
+    @Test
+    void denseIdsWithARepeatAndAGapFindTheNodeLastListed() {
+        RoadNetwork n = new RoadNetworkBuilder()
+                .node(1, 45.0, 9.0).node(2, 45.0, 9.1).node(3, 45.0, 9.2)
+                .node(4, 45.1, 9.0).node(4, 45.9, 9.9).node(5, 45.1, 9.1).node(8, 45.1, 9.2)
+                .way(1, "residential", "", Oneway.NO, 1, 2, 3)
+                .way(2, "residential", "", Oneway.NO, 4, 5, 8)
+                .build("car");
+        assertEquals(4, n.edges().size());
+        // of the two nodes 4, the one listed last
+        assertEquals(45.9, n.edges().get(2).first().latDeg(), 0);
+        assertEquals(9.9, n.edges().get(2).first().lonDeg(), 0);
+        // 5 sits one slot after, and 8 one slot before, where a gapless run would put them
+        assertEquals(9.1, n.edges().get(2).second().lonDeg(), 0);
+        assertEquals(8, n.edges().get(3).second().osmId());
+        assertEquals(9.2, n.edges().get(3).second().lonDeg(), 0);
+    }
 }

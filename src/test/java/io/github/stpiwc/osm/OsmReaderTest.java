@@ -2,21 +2,30 @@ package io.github.stpiwc.osm;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.network.RoadNode;
 import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import java.util.zip.GZIPOutputStream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The road graph of spec section 2, read from a hand-made extract. */
+/** The road graph of spec section 2, read from a hand-made extract and a real one. */
 class OsmReaderTest {
+
+    /** A node element as the bundled extracts write it: id first, then lat and lon. */
+    private static final Pattern NODE = Pattern.compile("<node id=\"(-?\\d+)\"[^>]*? lat=\"([^\"]+)\" lon=\"([^\"]+)\"");
 
     private static final Path TAGS = Path.of("src/test/resources/io/github/stpiwc/osm/tags.osm");
 
@@ -75,6 +84,38 @@ class OsmReaderTest {
         assertEquals(n.edges().size(), n.graph().edgeSet().size());
         assertEquals(6, n.graph().vertexSet().size());
         assertEquals("Via Roma", way(n, 100).name());
+    }
+
+    @Test
+    void everyVertexHasTheCoordinatesItsNodeHasInTheFile() throws Exception {
+        Path map = Path.of("data/kubicka/00000006/map.osm");
+        Map<Long, double[]> written = new HashMap<>();
+        Matcher m = NODE.matcher(Files.readString(map));
+        while (m.find()) {
+            written.put(Long.parseLong(m.group(1)),
+                    new double[] {Double.parseDouble(m.group(2)), Double.parseDouble(m.group(3))});
+        }
+        RoadNetwork n = new OsmReader(RoadProfile.CAR).read(map);
+        assertTrue(n.nodes().size() > 1000, "a real extract");
+        for (RoadNode v : n.nodes()) {
+            double[] ll = written.get(v.osmId());
+            assertEquals(ll[0], v.latDeg(), 0, "lat of node " + v.osmId());
+            assertEquals(ll[1], v.lonDeg(), 0, "lon of node " + v.osmId());
+        }
+    }
+
+    @Test
+    void theMultigraphJoinsEverySegmentsOwnEnds() {
+        RoadNetwork n = new OsmReader(RoadProfile.CAR).read(Path.of("data/kubicka/00000006/map.osm"));
+        assertEquals(n.nodes().size(), n.graph().vertexSet().size());
+        assertEquals(n.edges().size(), n.graph().edgeSet().size());
+        for (int i = 0; i < n.edges().size(); i++) {
+            RoadEdge e = n.edges().get(i);
+            assertEquals(i, e.index());
+            assertSame(e.first(), n.graph().getEdgeSource(e));
+            assertSame(e.second(), n.graph().getEdgeTarget(e));
+            assertSame(e.first(), n.nodes().get(e.first().index()));
+        }
     }
 
     @Test
