@@ -8,8 +8,11 @@ import java.nio.file.DirectoryStream;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.FileSystemException;
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.time.Duration;
+import java.time.Instant;
 import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
@@ -22,12 +25,17 @@ import java.util.stream.Stream;
  * into place only by {@link #commit()}, so a run that fails halfway leaves no half-written file.
  * Each run claims its own start-time stamp (the thesis's {@code yyyy_MM_dd_HH_mm_ss} prefix): a run
  * that starts in a second another run already claimed takes the next free second, so two runs
- * never overwrite each other's GPX files.
+ * never overwrite each other's GPX files. A staging folder left by a run that was killed before it
+ * could clean up (its owner process is gone) is removed by the next run in the same folder.
  */
 public final class OutputDirectory implements AutoCloseable {
 
     private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("yyyy_MM_dd_HH_mm_ss");
     private static final String STAGING_PREFIX = ".staging-";
+    /** In each staging folder: the pid and start time of the process that owns it. */
+    private static final String OWNER = ".owner";
+    /** A staging folder without an owner file is taken as abandoned only when this old. */
+    private static final Duration UNOWNED_GRACE = Duration.ofHours(1);
 
     private final Path dir;
     private final Path staging;
@@ -58,6 +66,7 @@ public final class OutputDirectory implements AutoCloseable {
         if (!Files.isDirectory(dir)) {
             throw new OutputException(dir + ": exists and is not a folder");
         }
+        removeAbandonedStaging(dir);
         LocalDateTime t = start.withNano(0);
         for (int attempt = 0; attempt < 3600; attempt++, t = t.plusSeconds(1)) {
             String stamp = STAMP.format(t);
@@ -69,6 +78,12 @@ public final class OutputDirectory implements AutoCloseable {
             } catch (IOException e) {
                 throw new OutputException(dir + ": cannot write in the output folder (" + reason(e) + ")");
             }
+            try {
+                Files.writeString(staging.resolve(OWNER), ownerOf(ProcessHandle.current()));
+            } catch (IOException e) {
+                deleteQuietly(staging);
+                throw new OutputException(dir + ": cannot write in the output folder (" + reason(e) + ")");
+            }
             if (stampInUse(dir, stamp)) {
                 deleteQuietly(staging);
                 continue;
@@ -76,6 +91,57 @@ public final class OutputDirectory implements AutoCloseable {
             return new OutputDirectory(dir, staging, stamp);
         }
         throw new OutputException(dir + ": no free run stamp in the hour after " + STAMP.format(start));
+    }
+
+    /** A process as an owner file names it: its pid, and its start time where the system tells it. */
+    private static String ownerOf(ProcessHandle p) {
+        return p.pid() + " " + p.info().startInstant().map(Instant::toString).orElse("-");
+    }
+
+    /** Removes the staging folders of runs whose process no longer exists. */
+    private static void removeAbandonedStaging(Path dir) {
+        try (DirectoryStream<Path> s = Files.newDirectoryStream(dir, STAGING_PREFIX + "*")) {
+            for (Path staging : s) {
+                if (Files.isDirectory(staging, LinkOption.NOFOLLOW_LINKS) && abandoned(staging)) {
+                    deleteQuietly(staging);
+                }
+            }
+        } catch (IOException e) {
+            // left for the next run: a folder we cannot list is reported when we write to it
+        }
+    }
+
+    private static boolean abandoned(Path staging) throws IOException {
+        Path owner = staging.resolve(OWNER);
+        if (!Files.isRegularFile(owner)) {
+            // a run that has just made its folder, or one too old to matter
+            return Files.getLastModifiedTime(staging).toInstant().isBefore(Instant.now().minus(UNOWNED_GRACE));
+        }
+        String[] f = Files.readString(owner).trim().split(" ");
+        long pid;
+        try {
+            pid = Long.parseLong(f[0]);
+        } catch (NumberFormatException e) {
+            return false;
+        }
+        // a live process with that pid owns the folder only if it started when the owner did
+        return ProcessHandle.of(pid).map(p -> isZombie(pid) || !ownerOf(p).equals(String.join(" ", f)))
+                .orElse(true);
+    }
+
+    /**
+     * Whether a process has ended but is not yet reaped by its parent (Linux): the JDK counts it as
+     * alive, and in a container whose first process reaps nothing it stays so.
+     */
+    private static boolean isZombie(long pid) {
+        try {
+            String stat = Files.readString(Path.of("/proc", Long.toString(pid), "stat"));
+            // "pid (command) state ...": the command may hold spaces and parentheses
+            int close = stat.lastIndexOf(')');
+            return close > 0 && close + 2 < stat.length() && stat.charAt(close + 2) == 'Z';
+        } catch (IOException | RuntimeException e) {
+            return false;
+        }
     }
 
     private static boolean stampInUse(Path dir, String stamp) {

@@ -5,13 +5,18 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.BufferedReader;
 import java.io.IOException;
+import java.io.InputStreamReader;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
 import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.condition.EnabledOnOs;
+import org.junit.jupiter.api.condition.OS;
 import org.junit.jupiter.api.io.TempDir;
 
 /** All-or-nothing output and one stamp per run. */
@@ -67,5 +72,54 @@ class OutputDirectoryTest {
         out.close();
         assertEquals(List.of("matches.csv"), names());
         assertTrue(Files.isDirectory(dir.resolve("matches.csv").resolve("occupied")));
+    }
+
+    @Test
+    void theStagingFolderOfAKilledRunIsRemovedByTheNextRun() throws Exception {
+        // a run killed halfway: its staging folder names a process that has ended
+        String java = ProcessHandle.current().info().command().orElse("java");
+        Process gone = new ProcessBuilder(java, "-version").redirectErrorStream(true)
+                .redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+        String owner = gone.pid() + " " + gone.info().startInstant().map(Object::toString).orElse("-");
+        gone.waitFor();
+        Path killed = dir.resolve(".staging-2015_01_01_00_00_00");
+        Files.createDirectories(killed);
+        Files.writeString(killed.resolve(".owner"), owner);
+        Files.writeString(killed.resolve("2015_01_01_00_00_00_S0_candidates_number_0.gpx"), "<gpx>half");
+        // a run still going on, in this very process
+        try (OutputDirectory running = OutputDirectory.open(dir, SAME_SECOND)) {
+            Files.writeString(running.stage("matches.csv"), "index,");
+            try (OutputDirectory next = OutputDirectory.open(dir, SAME_SECOND.plusSeconds(5))) {
+                next.commit();
+            }
+            assertTrue(Files.exists(dir.resolve(".staging-" + running.stamp())), "a live run keeps its folder");
+            running.commit();
+        }
+        assertEquals(List.of("matches.csv"), names());
+    }
+
+    @Test
+    @EnabledOnOs(OS.LINUX)
+    void aKilledRunNotYetReapedCountsAsGone() throws Exception {
+        // the child ends at once; its parent (the outer sleep) never reaps it: a zombie, as under a
+        // container's first process that reaps nothing
+        Process parent = new ProcessBuilder("bash", "-c", "sleep 0.05 & echo $!; exec sleep 30").start();
+        try {
+            long zombie = Long.parseLong(new BufferedReader(new InputStreamReader(parent.getInputStream(),
+                    StandardCharsets.US_ASCII)).readLine().trim());
+            Path stat = Path.of("/proc", Long.toString(zombie), "stat");
+            for (int i = 0; i < 100 && !Files.readString(stat).matches("(?s).*\\) Z .*"); i++) {
+                Thread.sleep(20);
+            }
+            ProcessHandle h = ProcessHandle.of(zombie).orElseThrow();
+            Path killed = dir.resolve(".staging-2015_01_01_00_00_00");
+            Files.createDirectories(killed);
+            Files.writeString(killed.resolve(".owner"),
+                    zombie + " " + h.info().startInstant().map(Object::toString).orElse("-"));
+            OutputDirectory.open(dir, SAME_SECOND).close();
+            assertEquals(List.of(), names());
+        } finally {
+            parent.destroyForcibly();
+        }
     }
 }
