@@ -252,9 +252,7 @@ public final class RoadNetworkBuilder {
             single.allowCoreThreadTimeOut(true);
             writer = single;
         }
-        Batch batch = new Batch(handedVertices, vertexCount, vertexOsmId, vertexLat, vertexLon, handedSegments,
-                segmentCount, segmentFirst, segmentSecond, segmentPosition, segmentWay, wayIds, wayHighway, wayName,
-                wayOneway);
+        Batch batch = new Batch(handedVertices, handedSegments);
         handedVertices = vertexCount;
         handedSegments = segmentCount;
         // the single writer runs batches in order: a segment's vertices are always made before it
@@ -279,24 +277,23 @@ public final class RoadNetworkBuilder {
         private final String[] name;
         private final Oneway[] oneway;
 
-        Batch(int fromVertex, int toVertex, long[] osmId, double[] lat, double[] lon, int fromSegment, int toSegment,
-              int[] first, int[] second, int[] position, int[] way, long[] wayId, String[] highway, String[] name,
-              Oneway[] oneway) {
+        /** What was decided from the given vertex and segment on, in the arrays of this moment. */
+        Batch(int fromVertex, int fromSegment) {
             this.fromVertex = fromVertex;
-            this.toVertex = toVertex;
-            this.osmId = osmId;
-            this.lat = lat;
-            this.lon = lon;
+            this.toVertex = vertexCount;
+            this.osmId = vertexOsmId;
+            this.lat = vertexLat;
+            this.lon = vertexLon;
             this.fromSegment = fromSegment;
-            this.toSegment = toSegment;
-            this.first = first;
-            this.second = second;
-            this.position = position;
-            this.way = way;
-            this.wayId = wayId;
-            this.highway = highway;
-            this.name = name;
-            this.oneway = oneway;
+            this.toSegment = segmentCount;
+            this.first = segmentFirst;
+            this.second = segmentSecond;
+            this.position = segmentPosition;
+            this.way = segmentWay;
+            this.wayId = wayIds;
+            this.highway = wayHighway;
+            this.name = wayName;
+            this.oneway = wayOneway;
         }
 
         void write() {
