@@ -1,11 +1,17 @@
 package io.github.stpiwc.gpx;
 
 import java.io.IOException;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.util.concurrent.ThreadLocalRandom;
 
-/** Writes one file through a temporary name beside it, so that it is never seen half-written. */
+/**
+ * Writes one file through a temporary name beside it, so that it is never seen half-written. The
+ * file gets the permissions any new file gets here (the user's umask), not the owner-only ones of a
+ * JDK temporary file.
+ */
 public final class AtomicFile {
 
     /** What writes the content to the path it is given. */
@@ -15,6 +21,21 @@ public final class AtomicFile {
     }
 
     private AtomicFile() {
+    }
+
+    /** A new empty file with a free hidden name beside {@code target}, made as any new file is. */
+    private static Path createSibling(Path target) throws IOException {
+        for (int attempt = 0; ; attempt++) {
+            Path p = target.resolveSibling("." + target.getFileName() + "."
+                    + Long.toHexString(ThreadLocalRandom.current().nextLong()) + ".tmp");
+            try {
+                return Files.createFile(p);
+            } catch (FileAlreadyExistsException e) {
+                if (attempt == 100) {
+                    throw e;
+                }
+            }
+        }
     }
 
     /**
@@ -27,7 +48,7 @@ public final class AtomicFile {
         Path tmp = null;
         try {
             Files.createDirectories(abs.getParent());
-            tmp = Files.createTempFile(abs.getParent(), "." + abs.getFileName(), ".tmp");
+            tmp = createSibling(abs);
             content.writeTo(tmp);
             Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
         } catch (IOException e) {

@@ -10,6 +10,8 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.condition.EnabledOnOs;
+import org.junit.jupiter.api.condition.OS;
 import org.junit.jupiter.api.io.TempDir;
 
 /** A file written through a temporary name is never seen half-written. */
@@ -42,5 +44,14 @@ class AtomicFileTest {
         try (Stream<Path> s = Files.list(dir)) {
             assertEquals(1, s.count());
         }
+    }
+
+    @Test
+    @EnabledOnOs({OS.LINUX, OS.MAC})
+    void theFileGetsThePermissionsOfAnyNewFileNotOwnerOnly() throws IOException {
+        Path target = dir.resolve("report.html");
+        AtomicFile.write(target, t -> Files.writeString(t, "<html>"));
+        Path plain = Files.createFile(dir.resolve("plain.txt"));
+        assertEquals(Files.getPosixFilePermissions(plain), Files.getPosixFilePermissions(target));
     }
 }
