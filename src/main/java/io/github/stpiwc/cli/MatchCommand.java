@@ -9,10 +9,12 @@ import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.TripMatcher;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.network.RoadNode;
 import io.github.stpiwc.osm.OsmLoadReport;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.report.HtmlReport;
 import io.github.stpiwc.report.ReportInput;
+import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripReader;
 import java.io.IOException;
@@ -108,6 +110,7 @@ final class MatchCommand implements Callable<Integer> {
             }
             stdout.printf(Locale.ROOT, "wrote %d GPX files, %s_matches.csv and matches.csv to %s (run %s)%n", files,
                     dir.stamp(), out, dir.stamp());
+            warnIfNowhereNear(spec.commandLine().getErr(), results, t, network);
             if (html != null) {
                 writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), network, t, results, null));
             }
@@ -115,6 +118,48 @@ final class MatchCommand implements Callable<Integer> {
         } catch (IOException e) {
             throw new OutputException(out + ": cannot write (" + e.getMessage() + ")");
         }
+    }
+
+    /**
+     * When no variant matched a single point and the trip lies wholly outside the map's roads, says
+     * so on stderr: the run is not wrong, but the map is most likely not the trip's.
+     */
+    private void warnIfNowhereNear(PrintWriter err, Map<Variant, MatchResult> results, Trajectory t,
+                                   RoadNetwork network) {
+        for (MatchResult r : results.values()) {
+            if (r.matched() > 0) {
+                return;
+            }
+        }
+        double[] tripBox = emptyBox();
+        for (GpsFix f : t.fixes()) {
+            widen(tripBox, f.latDeg(), f.lonDeg());
+        }
+        double[] roadBox = emptyBox();
+        for (RoadNode n : network.nodes()) {
+            widen(roadBox, n.latDeg(), n.lonDeg());
+        }
+        if (tripBox[1] < roadBox[0] || tripBox[0] > roadBox[1] || tripBox[3] < roadBox[2] || tripBox[2] > roadBox[3]) {
+            err.printf(Locale.ROOT, "stp-iwc: warning: no point matched: trip %s (lat %.4f..%.4f, lon %.4f..%.4f) lies "
+                            + "outside the roads of map %s (lat %.4f..%.4f, lon %.4f..%.4f): is it this trip's map?%n",
+                    trip, tripBox[0], tripBox[1], tripBox[2], tripBox[3], osm, roadBox[0], roadBox[1], roadBox[2],
+                    roadBox[3]);
+            err.flush();
+        }
+    }
+
+    /** A {min lat, max lat, min lon, max lon} box that holds nothing yet. */
+    private static double[] emptyBox() {
+        return new double[] {Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY,
+            Double.NEGATIVE_INFINITY};
+    }
+
+    /** Widens a {min lat, max lat, min lon, max lon} box to hold a point. */
+    private static void widen(double[] box, double latDeg, double lonDeg) {
+        box[0] = Math.min(box[0], latDeg);
+        box[1] = Math.max(box[1], latDeg);
+        box[2] = Math.min(box[2], lonDeg);
+        box[3] = Math.max(box[3], lonDeg);
     }
 
     /** Writes an HTML report and says where, how large and how long it took. */

@@ -118,4 +118,17 @@ class MatchSummaryCliTest {
                 .assertFailed(ExitCodes.NOTHING_TO_MATCH, trip, "", "0 points (2 bad rows skipped): nothing to match");
         CliRun.assertNothingIn(out.resolve("o"));
     }
+
+    @Test
+    void aTripOutsideTheMapIsRunButSaidToBeOutsideIt() {
+        CliRun run = CliRun.of("match", "--osm", "data/kubicka/00000006/map.osm", "--trip",
+                "data/kubicka/00000051/track.csv", "--variant", "AV", "--no-gpx", "--out", out.toString());
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertTrue(summaryOf(run, "AV:").contains("0 matched"), run.out());
+        List<String> err = run.err().lines().toList();
+        assertEquals(1, err.size(), run.err());
+        assertTrue(err.get(0).startsWith("stp-iwc: warning: no point matched: trip data/kubicka/00000051/track.csv (lat ")
+                && err.get(0).contains("lies outside the roads of map data/kubicka/00000006/map.osm (lat 55."),
+                run.err());
+    }
 }
