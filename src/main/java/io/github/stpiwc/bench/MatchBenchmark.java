@@ -36,7 +36,7 @@ public final class MatchBenchmark {
      *
      * @param loadRuns        times the map is loaded, each right after a bare SAX pass (the best of each
      *                        is reported, and the median of the paired ratios)
-     * @param warmupPasses    passes over the trip before measuring, per variant
+     * @param warmupPasses    passes over the trip per variant before any variant is measured
      * @param measuredPasses  measured passes over the trip, per variant
      * @param fullScanPoints  points matched with the full scan, per variant (it is slow)
      */
@@ -110,6 +110,16 @@ public final class MatchBenchmark {
         double heapMb = (rt.totalMemory() - rt.freeMemory()) / 1e6;
         Map<Variant, VariantFigures> out = new LinkedHashMap<>();
         MatchOptions scan = options.withStp(options.stp().withIndex(SegmentIndex.NONE));
+        // every variant is warmed up before any is measured: they share the window stage, which
+        // the first one measured would otherwise find less compiled than the others do
+        for (Variant v : variants) {
+            for (int pass = 0; pass < settings.warmupPasses(); pass++) {
+                Stepper m = stepper(network, options, v);
+                for (GpsFix fix : trip.fixes()) {
+                    m.update(fix);
+                }
+            }
+        }
         for (Variant v : variants) {
             out.put(v, measure(network, trip, options, scan, v, settings));
         }
@@ -123,9 +133,10 @@ public final class MatchBenchmark {
         long[] latencies = new long[perPass * s.measuredPasses()];
         int n = 0;
         long total = 0;
-        for (int pass = 0; pass < s.warmupPasses() + s.measuredPasses(); pass++) {
+        // one more unmeasured pass right before, so that the variant's own code is the hot one
+        for (int pass = -1; pass < s.measuredPasses(); pass++) {
             Stepper m = stepper(network, indexed, v);
-            boolean measured = pass >= s.warmupPasses();
+            boolean measured = pass >= 0;
             long passStart = System.nanoTime();
             for (int i = 0; i < fixes.size(); i++) {
                 long t0 = System.nanoTime();

@@ -49,7 +49,8 @@ final class BenchCommand implements Callable<Integer> {
     int loadRuns;
 
     @Option(names = "--warmup", paramLabel = "N", defaultValue = "5",
-            description = "Unmeasured passes over the trip per variant (default: ${DEFAULT-VALUE}).")
+            description = "Unmeasured passes over the trip per variant, all made before any variant is measured "
+                    + "(default: ${DEFAULT-VALUE}).")
     int warmup;
 
     @Option(names = "--passes", paramLabel = "N", defaultValue = "10",

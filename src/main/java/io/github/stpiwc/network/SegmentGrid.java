@@ -5,11 +5,12 @@ import java.util.List;
 import java.util.function.Consumer;
 
 /**
- * A uniform grid over the segments' bounding boxes, in degrees, held in int arrays (cell starts
- * and the segment indices of each cell, compressed row storage) over the segments' end vertices and
- * the vertices' coordinates, also in primitive arrays: built in linear time without touching a
- * segment object. A query visits each segment once, in the first cell where its box and the query
- * box overlap, so it needs no per-query state and is safe to share between threads.
+ * A uniform grid over the segments' bounding boxes, in degrees, in compressed row storage: the
+ * cell starts, and per cell the indices of its segments next to their boxes and the cell where
+ * each box begins, so that a query reads each cell's entries from contiguous memory without
+ * touching a segment object. Built in linear time from primitive arrays. A query visits each
+ * segment once, in the first cell where its box and the query box overlap, so it needs no
+ * per-query state and is safe to share between threads.
  */
 final class SegmentGrid {
 
@@ -19,12 +20,6 @@ final class SegmentGrid {
     /** The grid holds at most this many cells. */
     private static final long MAX_CELLS = 1 << 22;
 
-    /** Segment i joins vertices {@code first[i]} and {@code second[i]}. */
-    private final int[] first;
-    private final int[] second;
-    /** Vertex coordinates [deg], by vertex index. */
-    private final double[] lat;
-    private final double[] lon;
     private final double minLon;
     private final double minLat;
     private final double cellLon;
@@ -32,7 +27,12 @@ final class SegmentGrid {
     private final int cols;
     private final int rows;
     private final int[] cellStart;
+    /** Entry k of a cell: segment {@code items[k]}, its box {@code box[4k..4k+3]} (min lon, max lon, min lat, max lat). */
     private final int[] items;
+    private final double[] box;
+    /** The column and row of the cell where entry k's box begins. */
+    private final int[] firstCol;
+    private final int[] firstRow;
 
     /** The grid of the segments of a network, read from its lists. */
     static SegmentGrid of(List<RoadNode> nodes, List<RoadEdge> edges) {
@@ -59,10 +59,7 @@ final class SegmentGrid {
      * @param lon      longitude of each vertex [deg]
      */
     SegmentGrid(int segments, int[] first, int[] second, double[] lat, double[] lon) {
-        this.first = first;
-        this.second = second;
-        this.lat = lat;
-        this.lon = lon;
+        double[] segBox = new double[4 * segments];
         double x0 = Double.POSITIVE_INFINITY;
         double y0 = Double.POSITIVE_INFINITY;
         double x1 = Double.NEGATIVE_INFINITY;
@@ -70,10 +67,14 @@ final class SegmentGrid {
         for (int s = 0; s < segments; s++) {
             int a = first[s];
             int b = second[s];
-            x0 = Math.min(x0, Math.min(lon[a], lon[b]));
-            x1 = Math.max(x1, Math.max(lon[a], lon[b]));
-            y0 = Math.min(y0, Math.min(lat[a], lat[b]));
-            y1 = Math.max(y1, Math.max(lat[a], lat[b]));
+            segBox[4 * s] = Math.min(lon[a], lon[b]);
+            segBox[4 * s + 1] = Math.max(lon[a], lon[b]);
+            segBox[4 * s + 2] = Math.min(lat[a], lat[b]);
+            segBox[4 * s + 3] = Math.max(lat[a], lat[b]);
+            x0 = Math.min(x0, segBox[4 * s]);
+            x1 = Math.max(x1, segBox[4 * s + 1]);
+            y0 = Math.min(y0, segBox[4 * s + 2]);
+            y1 = Math.max(y1, segBox[4 * s + 3]);
         }
         if (segments == 0) {
             x0 = y0 = x1 = y1 = 0;
@@ -96,10 +97,10 @@ final class SegmentGrid {
         int cells = cols * rows;
         int[] count = new int[cells + 1];
         for (int s = 0; s < segments; s++) {
-            int cx0 = col(minLon(s));
-            int cx1 = col(maxLon(s));
-            int cy1 = row(maxLat(s));
-            for (int cy = row(minLat(s)); cy <= cy1; cy++) {
+            int cx0 = col(segBox[4 * s]);
+            int cx1 = col(segBox[4 * s + 1]);
+            int cy1 = row(segBox[4 * s + 3]);
+            for (int cy = row(segBox[4 * s + 2]); cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
                     count[cy * cols + cx + 1]++;
                 }
@@ -109,34 +110,27 @@ final class SegmentGrid {
             count[i + 1] += count[i];
         }
         this.cellStart = count.clone();
-        this.items = new int[count[cells]];
+        int entries = count[cells];
+        this.items = new int[entries];
+        this.box = new double[4 * entries];
+        this.firstCol = new int[entries];
+        this.firstRow = new int[entries];
         int[] fill = count;
         for (int s = 0; s < segments; s++) {
-            int cx0 = col(minLon(s));
-            int cx1 = col(maxLon(s));
-            int cy1 = row(maxLat(s));
-            for (int cy = row(minLat(s)); cy <= cy1; cy++) {
+            int cx0 = col(segBox[4 * s]);
+            int cx1 = col(segBox[4 * s + 1]);
+            int cy0 = row(segBox[4 * s + 2]);
+            int cy1 = row(segBox[4 * s + 3]);
+            for (int cy = cy0; cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
-                    items[fill[cy * cols + cx]++] = s;
+                    int k = fill[cy * cols + cx]++;
+                    items[k] = s;
+                    System.arraycopy(segBox, 4 * s, box, 4 * k, 4);
+                    firstCol[k] = cx0;
+                    firstRow[k] = cy0;
                 }
             }
         }
-    }
-
-    private double minLon(int s) {
-        return Math.min(lon[first[s]], lon[second[s]]);
-    }
-
-    private double maxLon(int s) {
-        return Math.max(lon[first[s]], lon[second[s]]);
-    }
-
-    private double minLat(int s) {
-        return Math.min(lat[first[s]], lat[second[s]]);
-    }
-
-    private double maxLat(int s) {
-        return Math.max(lat[first[s]], lat[second[s]]);
     }
 
     private int col(double lonDeg) {
@@ -165,17 +159,13 @@ final class SegmentGrid {
             for (int cx = qx0; cx <= qx1; cx++) {
                 int cell = cy * cols + cx;
                 for (int k = cellStart[cell]; k < cellStart[cell + 1]; k++) {
-                    int s = items[k];
-                    double eMinLon = minLon(s);
-                    double eMaxLon = maxLon(s);
-                    double eMinLat = minLat(s);
-                    double eMaxLat = maxLat(s);
-                    if (eMaxLon < qMinLon || eMinLon > qMaxLon || eMaxLat < qMinLat || eMinLat > qMaxLat) {
+                    int b = 4 * k;
+                    if (box[b + 1] < qMinLon || box[b] > qMaxLon || box[b + 3] < qMinLat || box[b + 2] > qMaxLat) {
                         continue;
                     }
                     // visit in the first cell of the overlap only
-                    if (cx == Math.max(qx0, col(eMinLon)) && cy == Math.max(qy0, row(eMinLat))) {
-                        visitor.accept(edges.get(s));
+                    if (cx == Math.max(qx0, firstCol[k]) && cy == Math.max(qy0, firstRow[k])) {
+                        visitor.accept(edges.get(items[k]));
                     }
                 }
             }

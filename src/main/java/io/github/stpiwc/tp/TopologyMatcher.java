@@ -299,15 +299,18 @@ public final class TopologyMatcher {
                     double len2 = vx * vx + vy * vy;
                     double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, -(ax * vx + ay * vy) / len2));
                     double distanceTerm = -0.5 * (d / p.sigmaM()) * (d / p.sigmaM());
+                    // against way order the angle to the heading is π less the angle in way order
+                    double inWayOrder = Double.isNaN(headingRad) ? Double.NaN
+                            : Planar.angleToRoad(headingRad, Math.atan2(vy, vx), true);
+                    double cosInWayOrder = Math.cos(inWayOrder);
                     for (int dir = 0; dir < 2; dir++) {
                         boolean wayOrder = dir == 0;
                         if (!RoadRouter.canDrive(e, wayOrder)) {
                             continue;
                         }
-                        double road = wayOrder ? Math.atan2(vy, vx) : Math.atan2(-vy, -vx);
-                        double angle = Double.isNaN(headingRad) ? Double.NaN
-                                : Planar.angleToRoad(headingRad, road, true);
-                        double headingTerm = Double.isNaN(angle) ? 0 : -kappa * (1 - Math.cos(angle));
+                        double angle = wayOrder ? inWayOrder : Math.PI - inWayOrder;
+                        double cos = wayOrder ? cosInWayOrder : -cosInWayOrder;
+                        double headingTerm = Double.isNaN(angle) ? 0 : -kappa * (1 - cos);
                         out.add(new State(e, wayOrder, wayOrder ? t : 1 - t, d, angle, distanceTerm + headingTerm));
                     }
                 });
