@@ -67,9 +67,12 @@ public final class TopologyMatcher {
         return restarts;
     }
 
-    /** A directed candidate: travel on {@code edge} in way order or against it, at fraction t from entry. */
-    private record State(RoadEdge edge, boolean wayOrder, double t, double distanceM, double angleRad,
-                         double emission) {
+    /**
+     * A directed candidate: travel on {@code edge} in way order or against it, at fraction t from
+     * entry; {@code frame} and {@code headingRad} are those of the fix it was found for.
+     */
+    private record State(RoadEdge edge, boolean wayOrder, double t, double distanceM, double emission,
+                         LocalFrame frame, double headingRad) {
         RoadNode entry() {
             return wayOrder ? edge.first() : edge.second();
         }
@@ -284,6 +287,8 @@ public final class TopologyMatcher {
         List<State> out = new ArrayList<>();
         double headingRad = heading.rad();
         double kappa = Double.isNaN(headingRad) ? 0 : p.headingWeight() * Math.min(1, movedM / HEADING_FULL_WEIGHT_M);
+        double hx = Math.cos(headingRad);
+        double hy = Math.sin(headingRad);
         network.visitSegments(fix.lonDeg() - dLon, fix.latDeg() - dLat, fix.lonDeg() + dLon, fix.latDeg() + dLat,
                 stp.index(), e -> {
                     double ax = f.x(e.first().lonDeg());
@@ -299,19 +304,19 @@ public final class TopologyMatcher {
                     double len2 = vx * vx + vy * vy;
                     double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, -(ax * vx + ay * vy) / len2));
                     double distanceTerm = -0.5 * (d / p.sigmaM()) * (d / p.sigmaM());
-                    // against way order the angle to the heading is π less the angle in way order
-                    double inWayOrder = Double.isNaN(headingRad) ? Double.NaN
-                            : Planar.angleToRoad(headingRad, Math.atan2(vy, vx), true);
-                    double cosInWayOrder = Math.cos(inWayOrder);
+                    // cos of the angle a to the heading in way order, as the dot product of the unit
+                    // heading with the segment: against way order it is the opposite
+                    double cosInWayOrder = len2 == 0 ? Math.cos(Planar.angleToRoad(headingRad, 0, true))
+                            : (hx * vx + hy * vy) / Math.sqrt(len2);
                     for (int dir = 0; dir < 2; dir++) {
                         boolean wayOrder = dir == 0;
                         if (!RoadRouter.canDrive(e, wayOrder)) {
                             continue;
                         }
-                        double angle = wayOrder ? inWayOrder : Math.PI - inWayOrder;
                         double cos = wayOrder ? cosInWayOrder : -cosInWayOrder;
-                        double headingTerm = Double.isNaN(angle) ? 0 : -kappa * (1 - cos);
-                        out.add(new State(e, wayOrder, wayOrder ? t : 1 - t, d, angle, distanceTerm + headingTerm));
+                        double headingTerm = Double.isNaN(headingRad) ? 0 : -kappa * (1 - cos);
+                        out.add(new State(e, wayOrder, wayOrder ? t : 1 - t, d, distanceTerm + headingTerm, f,
+                                headingRad));
                     }
                 });
         return out.toArray(new State[0]);
@@ -406,6 +411,21 @@ public final class TopologyMatcher {
         double d = fix == l.fix ? s.distanceM : RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()),
                 fix.latDeg(), fix.lonDeg(), s.edge);
         return new MatchedPoint(fix, j, Variant.TP, MatchStatus.MATCHED, l.states.length, s.edge, s.entry(), s.exit(),
-                l.decided >= 0 ? l.score[l.decided] : Double.NaN, d, s.angleRad, Double.NaN, Double.NaN, nanos);
+                l.decided >= 0 ? l.score[l.decided] : Double.NaN, d, angleOf(s), Double.NaN, Double.NaN, nanos);
+    }
+
+    /**
+     * The angle a of a state to the heading of the fix it was found for (spec section 6) [rad], from
+     * way order's: against it, π less. NaN when the heading is undefined. Only a chosen state's is
+     * ever needed, so it is worked out here rather than for every candidate.
+     */
+    private static double angleOf(State s) {
+        if (Double.isNaN(s.headingRad)) {
+            return Double.NaN;
+        }
+        double vx = s.frame.x(s.edge.second().lonDeg()) - s.frame.x(s.edge.first().lonDeg());
+        double vy = s.frame.y(s.edge.second().latDeg()) - s.frame.y(s.edge.first().latDeg());
+        double inWayOrder = Planar.angleToRoad(s.headingRad, Math.atan2(vy, vx), true);
+        return s.wayOrder ? inWayOrder : Math.PI - inWayOrder;
     }
 }
