@@ -71,8 +71,7 @@ public final class MatchBenchmark {
      * @param variants       per variant
      */
     public record Figures(long mapBytes, double loadS, double saxOnlyS, double pairedRatio, double heapAfterLoadMb,
-                          int segments,
-                          int points, Map<Variant, VariantFigures> variants) {
+                          int segments, int points, Map<Variant, VariantFigures> variants) {
 
         /** Load throughput [MB/s, 10^6 bytes]. */
         public double loadMbPerS() {
