@@ -5,8 +5,9 @@ import java.util.Arrays;
 /**
  * The coordinates of every node of an extract, in primitive arrays (28 bytes a node: id, latitude,
  * longitude and the index of its graph vertex once the node is used by a segment), looked up by
- * OSM id with a binary search. OSM files list nodes by ascending id; when one does not, the arrays
- * are sorted once, on the first look-up.
+ * OSM id: first at the slot the id would have if the ids ran without gaps, else with a binary
+ * search. OSM files list nodes by ascending id; when one does not, the arrays are sorted once, on
+ * the first look-up.
  */
 final class NodeCoordinates {
 

@@ -1,10 +1,10 @@
 package io.github.stpiwc.osm;
 
+import ch.randelshofer.fastdoubleparser.JavaDoubleParser;
 import io.github.stpiwc.InputException;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNetworkBuilder;
-import ch.randelshofer.fastdoubleparser.JavaDoubleParser;
 import java.io.BufferedInputStream;
 import java.io.EOFException;
 import java.io.FilterInputStream;
