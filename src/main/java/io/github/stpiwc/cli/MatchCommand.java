@@ -9,12 +9,10 @@ import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.TripMatcher;
 import io.github.stpiwc.network.RoadNetwork;
-import io.github.stpiwc.network.RoadNode;
 import io.github.stpiwc.osm.OsmLoadReport;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.report.HtmlReport;
 import io.github.stpiwc.report.ReportInput;
-import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripReader;
 import java.io.IOException;
@@ -25,6 +23,7 @@ import java.time.LocalDateTime;
 import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
+import org.locationtech.jts.geom.Envelope;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -131,35 +130,15 @@ final class MatchCommand implements Callable<Integer> {
                 return;
             }
         }
-        double[] tripBox = emptyBox();
-        for (GpsFix f : t.fixes()) {
-            widen(tripBox, f.latDeg(), f.lonDeg());
-        }
-        double[] roadBox = emptyBox();
-        for (RoadNode n : network.nodes()) {
-            widen(roadBox, n.latDeg(), n.lonDeg());
-        }
-        if (tripBox[1] < roadBox[0] || tripBox[0] > roadBox[1] || tripBox[3] < roadBox[2] || tripBox[2] > roadBox[3]) {
+        Envelope tripBox = t.extent();
+        Envelope roadBox = network.extent();
+        if (!tripBox.intersects(roadBox)) {
             err.printf(Locale.ROOT, "stp-iwc: warning: no point matched: trip %s (lat %.4f..%.4f, lon %.4f..%.4f) lies "
                             + "outside the roads of map %s (lat %.4f..%.4f, lon %.4f..%.4f): is it this trip's map?%n",
-                    trip, tripBox[0], tripBox[1], tripBox[2], tripBox[3], osm, roadBox[0], roadBox[1], roadBox[2],
-                    roadBox[3]);
+                    trip, tripBox.getMinY(), tripBox.getMaxY(), tripBox.getMinX(), tripBox.getMaxX(), osm,
+                    roadBox.getMinY(), roadBox.getMaxY(), roadBox.getMinX(), roadBox.getMaxX());
             err.flush();
         }
-    }
-
-    /** A {min lat, max lat, min lon, max lon} box that holds nothing yet. */
-    private static double[] emptyBox() {
-        return new double[] {Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY,
-            Double.NEGATIVE_INFINITY};
-    }
-
-    /** Widens a {min lat, max lat, min lon, max lon} box to hold a point. */
-    private static void widen(double[] box, double latDeg, double lonDeg) {
-        box[0] = Math.min(box[0], latDeg);
-        box[1] = Math.max(box[1], latDeg);
-        box[2] = Math.min(box[2], lonDeg);
-        box[3] = Math.max(box[3], lonDeg);
     }
 
     /** Writes an HTML report and says where, how large and how long it took. */

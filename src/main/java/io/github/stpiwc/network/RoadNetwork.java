@@ -82,6 +82,11 @@ public final class RoadNetwork {
         return edges;
     }
 
+    /** The bounding box of the roads, x longitude and y latitude [deg]; empty without segments. */
+    public Envelope extent() {
+        return grid.extent();
+    }
+
     /** The road profile the network was read with ({@code car} or {@code all}). */
     public String profile() {
         return profile;

@@ -1,6 +1,7 @@
 package io.github.stpiwc.network;
 
 import io.github.stpiwc.geo.LocalFrame;
+import org.locationtech.jts.geom.Envelope;
 import java.util.List;
 import java.util.function.Consumer;
 
@@ -20,6 +21,8 @@ final class SegmentGrid {
     /** The grid holds at most this many cells. */
     private static final long MAX_CELLS = 1 << 22;
 
+    /** The bounding box of every segment; empty (null) when there is none. */
+    private final Envelope extent;
     private final double minLon;
     private final double minLat;
     private final double cellLon;
@@ -76,6 +79,7 @@ final class SegmentGrid {
             y0 = Math.min(y0, segBox[4 * s + 2]);
             y1 = Math.max(y1, segBox[4 * s + 3]);
         }
+        this.extent = segments == 0 ? new Envelope() : new Envelope(x0, x1, y0, y1);
         if (segments == 0) {
             x0 = y0 = x1 = y1 = 0;
         }
@@ -131,6 +135,11 @@ final class SegmentGrid {
                 }
             }
         }
+    }
+
+    /** The bounding box of every segment, x longitude and y latitude [deg]; empty when there is none. */
+    Envelope extent() {
+        return new Envelope(extent);
     }
 
     private int col(double lonDeg) {

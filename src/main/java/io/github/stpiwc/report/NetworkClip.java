@@ -6,13 +6,14 @@ import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNode;
-import io.github.stpiwc.trajectory.GpsFix;
+import io.github.stpiwc.network.SegmentIndex;
 import io.github.stpiwc.trajectory.Trajectory;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collection;
 import java.util.Collections;
 import java.util.List;
+import org.locationtech.jts.geom.Envelope;
 
 /**
  * The part of a road network a report draws: every segment whose bounding box meets the trip's
@@ -47,16 +48,11 @@ final class NetworkClip {
         if (!(marginM >= 0)) {
             throw new IllegalArgumentException("margin must be at least 0 m: " + marginM);
         }
-        double minLat = Double.POSITIVE_INFINITY;
-        double maxLat = Double.NEGATIVE_INFINITY;
-        double minLon = Double.POSITIVE_INFINITY;
-        double maxLon = Double.NEGATIVE_INFINITY;
-        for (GpsFix f : trip.fixes()) {
-            minLat = Math.min(minLat, f.latDeg());
-            maxLat = Math.max(maxLat, f.latDeg());
-            minLon = Math.min(minLon, f.lonDeg());
-            maxLon = Math.max(maxLon, f.lonDeg());
-        }
+        Envelope box = trip.extent();
+        double minLat = box.getMinY();
+        double maxLat = box.getMaxY();
+        double minLon = box.getMinX();
+        double maxLon = box.getMaxX();
         LocalFrame frame = trip.size() == 0 ? LocalFrame.at(0, 0)
                 : LocalFrame.at((minLat + maxLat) / 2, (minLon + maxLon) / 2);
         int[] edgeSlot = new int[network.edges().size()];
@@ -68,7 +64,7 @@ final class NetworkClip {
         if (trip.size() > 0) {
             double dLat = marginM / LocalFrame.METRES_PER_DEG_LAT;
             double dLon = marginM / frame.metresPerDegLon();
-            network.visitSegments(minLon - dLon, minLat - dLat, maxLon + dLon, maxLat + dLat, io.github.stpiwc.network.SegmentIndex.GRID,
+            network.visitSegments(minLon - dLon, minLat - dLat, maxLon + dLon, maxLat + dLat, SegmentIndex.GRID,
                     e -> add(e, edges, nodes, edgeSlot, nodeSlot));
         }
         for (MatchResult r : results) {

@@ -2,6 +2,7 @@ package io.github.stpiwc.trajectory;
 
 import java.nio.file.Path;
 import java.util.List;
+import org.locationtech.jts.geom.Envelope;
 
 /**
  * A trip as read from a file.
@@ -18,5 +19,14 @@ public record Trajectory(Path source, List<GpsFix> fixes, int skippedRows) {
 
     public int size() {
         return fixes.size();
+    }
+
+    /** The bounding box of the fixes, x longitude and y latitude [deg]; empty (null) without fixes. */
+    public Envelope extent() {
+        Envelope box = new Envelope();
+        for (GpsFix f : fixes) {
+            box.expandToInclude(f.lonDeg(), f.latDeg());
+        }
+        return box;
     }
 }
