@@ -9,6 +9,7 @@ import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.TripMatcher;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.LoadedNetwork;
 import io.github.stpiwc.osm.OsmLoadReport;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.report.HtmlReport;
@@ -79,8 +80,8 @@ final class MatchCommand implements Callable<Integer> {
         try (OutputDirectory dir = OutputDirectory.open(out, LocalDateTime.now())) {
             Trajectory t = new TripReader(tripOptions).read(trip);
             requireMatchable(t);
-            OsmReader reader = new OsmReader(profile);
-            RoadNetwork network = reader.read(osm);
+            LoadedNetwork loaded = new OsmReader(profile).load(osm);
+            RoadNetwork network = loaded.network();
             Map<Variant, MatchResult> results = new TripMatcher(network, options).match(t, variants);
             int files = 0;
             if (!noGpx) {
@@ -98,7 +99,7 @@ final class MatchCommand implements Callable<Integer> {
             MatchesCsv.write(runTable, results.values());
             Files.copy(runTable, dir.stage("matches.csv"));
             dir.commit();
-            OsmLoadReport load = reader.lastReport();
+            OsmLoadReport load = loaded.report();
             stdout.printf(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways kept, %d cut at "
                             + "missing nodes, %d without two known nodes)%n", osm, load.segments(), load.roadNodes(),
                     profile.cliName(), load.waysKept(), load.waysSeen(), load.waysCut(), load.waysWithoutNodes());

@@ -2,7 +2,7 @@ package io.github.stpiwc.cli;
 
 import io.github.stpiwc.iwc.IwcParameters;
 import io.github.stpiwc.iwc.Variant;
-import io.github.stpiwc.matching.MatchOptions;
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.network.SegmentIndex;
 import io.github.stpiwc.osm.RoadProfile;
 import io.github.stpiwc.stp.CandidateRule;

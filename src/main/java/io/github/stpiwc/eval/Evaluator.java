@@ -1,7 +1,7 @@
 package io.github.stpiwc.eval;
 
 import io.github.stpiwc.iwc.Variant;
-import io.github.stpiwc.matching.MatchOptions;
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.NearestRoadMatcher;
 import io.github.stpiwc.matching.SegmentChoice;

@@ -1,5 +1,6 @@
 package io.github.stpiwc.matching;
 
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.iwc.CandidateScorer;
 import io.github.stpiwc.iwc.Choice;
 import io.github.stpiwc.iwc.LastHeading;

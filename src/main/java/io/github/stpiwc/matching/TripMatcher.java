@@ -1,5 +1,6 @@
 package io.github.stpiwc.matching;
 
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.GpsFix;

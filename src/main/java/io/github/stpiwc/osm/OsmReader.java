@@ -35,15 +35,9 @@ import org.xml.sax.helpers.DefaultHandler;
 public final class OsmReader {
 
     private final RoadProfile profile;
-    private OsmLoadReport lastReport;
 
     public OsmReader(RoadProfile profile) {
         this.profile = profile;
-    }
-
-    /** What the last {@link #read} kept and dropped. */
-    public OsmLoadReport lastReport() {
-        return lastReport;
     }
 
     /**
@@ -53,20 +47,51 @@ public final class OsmReader {
      *                        no road for the profile; the message names file, line and column
      */
     public RoadNetwork read(Path file) {
+        return load(file).network();
+    }
+
+    /**
+     * Reads the road network of a file, with what reading it kept and dropped.
+     *
+     * @throws InputException as {@link #read(Path)}
+     */
+    public LoadedNetwork load(Path file) {
+        try (InputStream raw = Files.newInputStream(file)) {
+            return load(raw, file);
+        } catch (NoSuchFileException e) {
+            throw new InputException(file, 0, 0, "no such file");
+        } catch (IOException e) {
+            throw new InputException(file, 0, 0, "cannot read: " + e.getMessage(), e);
+        }
+    }
+
+    /**
+     * Reads the road network of a stream of OSM XML, plain or gzip-compressed (recognised by its
+     * content), with what reading it kept and dropped. The stream is read to its end, not closed.
+     *
+     * @param in   the stream
+     * @param name what messages call the stream (a file name, a URL)
+     * @throws InputException as {@link #read(Path)}, naming {@code name}
+     */
+    public LoadedNetwork load(InputStream in, String name) {
+        return load(in, Path.of(name));
+    }
+
+    private LoadedNetwork load(InputStream source, Path file) {
         Handler handler = new Handler(file);
-        long size;
         boolean gzip = false;
-        try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
-            size = Files.size(file);
-            if (size == 0) {
+        ByteCounter counted = new ByteCounter(source);
+        try {
+            InputStream raw = new BufferedInputStream(counted, 1 << 16);
+            raw.mark(1);
+            if (raw.read() < 0) {
                 throw new InputException(file, 1, 0, "empty file: expected OSM XML (<osm> with <node> and <way>)");
             }
+            raw.reset();
             gzip = isGzip(file, raw);
             InputStream in = gzip ? new BufferedInputStream(new TruncationAware(new GZIPInputStream(raw, 1 << 16)),
                     1 << 16) : raw;
             newSecureParser().parse(in, handler);
-        } catch (NoSuchFileException e) {
-            throw new InputException(file, 0, 0, "no such file");
         } catch (SAXParseException e) {
             if (e.getException() instanceof InputException ie) {
                 throw ie;
@@ -78,7 +103,41 @@ public final class OsmReader {
             throw new InputException(file, handler.line(), 0, (gzip ? "corrupt or truncated gzip data: "
                     : "cannot read: ") + e.getMessage(), e);
         }
-        return handler.build(size);
+        return handler.build(counted.count);
+    }
+
+    /** Counts the bytes read through it, as stored (compressed, for gzip). */
+    private static final class ByteCounter extends FilterInputStream {
+        long count;
+
+        ByteCounter(InputStream in) {
+            super(in);
+        }
+
+        @Override
+        public int read() throws IOException {
+            int b = super.read();
+            if (b >= 0) {
+                count++;
+            }
+            return b;
+        }
+
+        @Override
+        public int read(byte[] b, int off, int len) throws IOException {
+            int n = super.read(b, off, len);
+            if (n > 0) {
+                count += n;
+            }
+            return n;
+        }
+
+        @Override
+        public long skip(long n) throws IOException {
+            long k = super.skip(n);
+            count += Math.max(0, k);
+            return k;
+        }
     }
 
     /**
@@ -312,10 +371,10 @@ public final class OsmReader {
             }
         }
 
-        RoadNetwork build(long bytes) {
+        LoadedNetwork build(long bytes) {
             RoadNetwork network = builder.build(profile.cliName());
             long empty = builder.waysWithoutSegment();
-            lastReport = new OsmLoadReport(nodeCount, waysSeen, waysKept, builder.waysCut(), empty,
+            OsmLoadReport report = new OsmLoadReport(nodeCount, waysSeen, waysKept, builder.waysCut(), empty,
                     builder.nodeCount(), builder.segmentCount(), bytes);
             if (builder.segmentCount() == 0) {
                 String problem = "no road segment for profile '" + profile.cliName() + "': " + waysSeen
@@ -330,7 +389,7 @@ public final class OsmReader {
                 throw new InputException(file, 0, 0, problem + (profile == RoadProfile.CAR && waysSeen > 0
                         ? " (try --profile all)" : ""));
             }
-            return network;
+            return new LoadedNetwork(network, report);
         }
     }
 

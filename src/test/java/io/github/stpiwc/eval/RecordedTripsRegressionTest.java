@@ -4,7 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.stpiwc.iwc.Variant;
-import io.github.stpiwc.matching.MatchOptions;
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;

@@ -1,5 +1,6 @@
 package io.github.stpiwc.matching;
 
+import io.github.stpiwc.api.MatchOptions;
 import static io.github.stpiwc.Plane.fix;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;

@@ -1,5 +1,6 @@
 package io.github.stpiwc.matching;
 
+import io.github.stpiwc.api.MatchOptions;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import io.github.stpiwc.iwc.Variant;

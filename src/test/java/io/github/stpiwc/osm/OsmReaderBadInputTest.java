@@ -61,9 +61,10 @@ class OsmReaderBadInputTest {
     @Test
     void aWayWithoutKnownNodesAmongRoadsIsCountedNotSilentlyDropped() {
         OsmReader reader = new OsmReader(RoadProfile.CAR);
-        RoadNetwork network = reader.read(Fixtures.osm("way_nodes_all_missing_among_roads.osm"));
+        LoadedNetwork loaded = reader.load(Fixtures.osm("way_nodes_all_missing_among_roads.osm"));
+        RoadNetwork network = loaded.network();
         assertEquals(2, network.edges().size());
-        assertEquals(2, reader.lastReport().waysKept());
-        assertEquals(1, reader.lastReport().waysWithoutNodes());
+        assertEquals(2, loaded.report().waysKept());
+        assertEquals(1, loaded.report().waysWithoutNodes());
     }
 }

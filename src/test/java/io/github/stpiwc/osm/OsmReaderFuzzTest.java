@@ -38,10 +38,11 @@ class OsmReaderFuzzTest {
         for (RoadProfile profile : RoadProfile.values()) {
             OsmReader reader = new OsmReader(profile);
             try {
-                RoadNetwork network = reader.read(file);
+                LoadedNetwork loaded = reader.load(file);
+                RoadNetwork network = loaded.network();
                 assertFalse(network.edges().isEmpty());
-                assertEquals(network.edges().size(), reader.lastReport().segments());
-                assertTrue(reader.lastReport().waysKept() <= reader.lastReport().waysSeen());
+                assertEquals(network.edges().size(), loaded.report().segments());
+                assertTrue(loaded.report().waysKept() <= loaded.report().waysSeen());
             } catch (InputException e) {
                 assertEquals(file, e.file());
                 assertTrue(e.getMessage().startsWith(file + ":") && !e.getMessage().contains("\n"), e.getMessage());

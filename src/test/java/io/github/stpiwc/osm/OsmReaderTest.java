@@ -69,12 +69,13 @@ class OsmReaderTest {
     @Test
     void wayIsCutAtAMissingNodeAndSplitAtARepeatedOne() {
         OsmReader reader = new OsmReader(RoadProfile.CAR);
-        RoadNetwork n = reader.read(TAGS);
+        LoadedNetwork loaded = reader.load(TAGS);
+        RoadNetwork n = loaded.network();
         // 1-999 and 999-2 are cut, 2-2 is no segment, 2-4 stays with its index in the way
         List<RoadEdge> w = ways(n, 300);
         assertEquals(1, w.size());
         assertEquals(3, w.get(0).segmentIndex());
-        assertEquals(1, reader.lastReport().waysCut());
+        assertEquals(1, loaded.report().waysCut());
         assertFalse(n.graph().edgeSet().stream().anyMatch(e -> e.first() == e.second()));
     }
 

@@ -4,7 +4,7 @@ import io.github.stpiwc.eval.Evaluator;
 import io.github.stpiwc.eval.GroundTruth;
 import io.github.stpiwc.eval.TrackReport;
 import io.github.stpiwc.iwc.Variant;
-import io.github.stpiwc.matching.MatchOptions;
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.TripMatcher;
 import io.github.stpiwc.network.RoadNetwork;

@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import io.github.stpiwc.iwc.Variant;
-import io.github.stpiwc.matching.MatchOptions;
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.TripMatcher;

@@ -1,4 +1,4 @@
-package io.github.stpiwc.matching;
+package io.github.stpiwc.api;
 
 import io.github.stpiwc.iwc.IwcParameters;
 import io.github.stpiwc.stp.StpParameters;
