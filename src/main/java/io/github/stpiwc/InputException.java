@@ -16,7 +16,27 @@ public final class InputException extends RuntimeException {
     /** Longest problem kept in the message [characters]. */
     private static final int PROBLEM_CHARS = 1000;
 
+    /**
+     * What the user may change so that the input is read anyway: said in the library's words in the
+     * message, and in its own words (a flag) by a front end that asks {@link #remedy()}.
+     */
+    public enum Remedy {
+        /** Nothing but mending the file. */
+        NONE(""),
+        /** Skipping unreadable rows ({@code TripOptions.skipBadRows}). */
+        SKIP_BAD_ROWS(" (or skip bad rows: TripOptions.skipBadRows)"),
+        /** Reading with the road profile {@code ALL}, which keeps every highway. */
+        PROFILE_ALL(" (try the road profile ALL)");
+
+        private final String words;
+
+        Remedy(String words) {
+            this.words = words;
+        }
+    }
+
     private final transient Path file;
+    private final Remedy remedy;
     private final long line;
     private final long column;
     private final String problem;
@@ -28,11 +48,17 @@ public final class InputException extends RuntimeException {
      * @param problem what is wrong, and what to change where that is clear
      */
     public InputException(Path file, long line, long column, String problem) {
-        super(format(file, line, column, oneLine(problem)));
+        this(file, line, column, problem, Remedy.NONE);
+    }
+
+    /** The same, with what the user may change so that the input is read anyway. */
+    public InputException(Path file, long line, long column, String problem, Remedy remedy) {
+        super(format(file, line, column, oneLine(problem) + remedy.words));
         this.file = file;
         this.line = line;
         this.column = column;
         this.problem = oneLine(problem);
+        this.remedy = remedy;
     }
 
     /** The same, caused by a lower-level failure (kept for debugging, never printed by the CLI). */
@@ -99,7 +125,17 @@ public final class InputException extends RuntimeException {
         return column;
     }
 
-    /** The problem, as one line. */
+    /** What the user may change so that the input is read anyway. */
+    public Remedy remedy() {
+        return remedy;
+    }
+
+    /** The message with the remedy in a front end's words instead of the library's. */
+    public String messageWithRemedy(String words) {
+        return format(file, line, column, problem + words);
+    }
+
+    /** The problem, as one line, without the remedy. */
     public String problem() {
         return problem;
     }

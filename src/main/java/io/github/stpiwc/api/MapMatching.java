@@ -1,42 +1,115 @@
 package io.github.stpiwc.api;
 
+import io.github.stpiwc.iwc.CandidateScorer;
+import io.github.stpiwc.iwc.IwcMatcher;
 import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.MatchLoop;
 import io.github.stpiwc.matching.MatchResult;
+import io.github.stpiwc.matching.Matcher;
+import io.github.stpiwc.matching.NearestRoadMatcher;
 import io.github.stpiwc.matching.Strategy;
-import io.github.stpiwc.matching.TripMatcher;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.LoadedNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
+import io.github.stpiwc.tp.TopologyMatcher;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripOptions;
 import io.github.stpiwc.trajectory.TripReader;
 import java.io.InputStream;
 import java.nio.file.Path;
-import java.util.List;
+import java.util.Collection;
+import java.util.EnumMap;
 import java.util.Map;
 
-/** The library's way in (interim). */
+/**
+ * The library's way in: load a road network, read a trip, build the matcher of a strategy, and
+ * match a whole trip or feed it fix by fix. Every command of the CLI goes through here.
+ *
+ * <pre>{@code
+ * RoadNetwork roads = MapMatching.loadNetwork(Path.of("map.osm"), RoadProfile.CAR).network();
+ * Matcher tp = MapMatching.matcher(roads, Strategy.TP, MatchOptions.defaults());
+ * MatchLoop loop = new MatchLoop(tp);
+ * for (GpsFix fix : fixes) { loop.feed(fix).forEach(System.out::println); }
+ * loop.finish().forEach(System.out::println);
+ * }</pre>
+ */
 public final class MapMatching {
+
+    /** The fewest fixes a trip must have: the thesis's window of two fixes matches the third. */
+    public static final int MIN_FIXES = 3;
 
     private MapMatching() {
     }
 
+    /**
+     * Reads the road network of an OSM file (XML, plain or gzip), with what reading kept and dropped.
+     *
+     * @throws io.github.stpiwc.InputException naming file, line and problem when it cannot be read
+     */
     public static LoadedNetwork loadNetwork(Path file, RoadProfile profile) {
         return new OsmReader(profile).load(file);
     }
 
+    /**
+     * Reads the road network of a stream of OSM data, as {@link #loadNetwork(Path, RoadProfile)}.
+     *
+     * @param name what error messages call the stream
+     */
     public static LoadedNetwork loadNetwork(InputStream in, String name, RoadProfile profile) {
         return new OsmReader(profile).load(in, name);
     }
 
+    /**
+     * Reads a trip: a CSV (the thesis's MATLAB Mobile export or plain) or a GPX track.
+     *
+     * @throws io.github.stpiwc.InputException naming file, line and problem when it cannot be read
+     */
     public static Trajectory readTrip(Path file, TripOptions options) {
         return new TripReader(options).read(file);
     }
 
+    /** A fresh matcher of a strategy for one trip, on a network, with the parameters. */
+    public static Matcher matcher(RoadNetwork network, Strategy strategy, MatchOptions options) {
+        return switch (strategy) {
+            case S0, GV, AV, IWC -> new IwcMatcher(network, options.stp(),
+                    CandidateScorer.of(Variant.of(strategy), options.iwc()));
+            case TP -> new TopologyMatcher(network, options.tp(), options.stp());
+            case NEAREST -> new NearestRoadMatcher(network);
+        };
+    }
+
+    /**
+     * Matches a whole trip with one strategy, fix by fix as online.
+     *
+     * @throws TripTooShortException when the trip has fewer than {@value #MIN_FIXES} fixes
+     */
     public static MatchResult match(RoadNetwork network, Trajectory trip, Strategy strategy, MatchOptions options) {
-        Variant v = Variant.ofCode(strategy.code());
-        Map<Variant, MatchResult> r = new TripMatcher(network, options).match(trip, List.of(v));
-        return r.get(v);
+        requireMatchable(trip);
+        return MatchLoop.run(matcher(network, strategy, options), trip);
+    }
+
+    /**
+     * Matches a whole trip with each strategy asked; results in strategy order.
+     *
+     * @throws TripTooShortException when the trip has fewer than {@value #MIN_FIXES} fixes
+     */
+    public static Map<Strategy, MatchResult> match(RoadNetwork network, Trajectory trip,
+                                                   Collection<Strategy> strategies, MatchOptions options) {
+        requireMatchable(trip);
+        Map<Strategy, MatchResult> out = new EnumMap<>(Strategy.class);
+        for (Strategy s : strategies) {
+            out.put(s, MatchLoop.run(matcher(network, s, options), trip));
+        }
+        return out;
+    }
+
+    /** Refuses a trip of fewer than {@value #MIN_FIXES} fixes, naming how many rows were skipped as bad. */
+    public static void requireMatchable(Trajectory t) {
+        if (t.size() < MIN_FIXES) {
+            throw new TripTooShortException(t.source() + ": " + t.size() + " point" + (t.size() == 1 ? "" : "s")
+                    + (t.skippedRows() > 0 ? " (" + t.skippedRows() + " bad rows skipped)" : "")
+                    + ": nothing to match (STP-IWC needs at least 3: the window of two fixes matches the third)");
+        }
     }
 }

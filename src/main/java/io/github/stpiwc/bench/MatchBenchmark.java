@@ -1,13 +1,14 @@
 package io.github.stpiwc.bench;
 
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchOptions;
-import io.github.stpiwc.matching.OnlineMatcher;
+import io.github.stpiwc.matching.MatchLoop;
+import io.github.stpiwc.matching.Matcher;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.network.SegmentIndex;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
-import io.github.stpiwc.network.SegmentIndex;
-import io.github.stpiwc.tp.TopologyMatcher;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
 import java.io.BufferedInputStream;
@@ -71,7 +72,7 @@ public final class MatchBenchmark {
      * @param variants       per variant
      */
     public record Figures(long mapBytes, double loadS, double saxOnlyS, double pairedRatio, double heapAfterLoadMb,
-                          int segments, int points, Map<Variant, VariantFigures> variants) {
+                          int segments, int points, Map<Strategy, VariantFigures> variants) {
 
         /** Load throughput [MB/s, 10^6 bytes]. */
         public double loadMbPerS() {
@@ -84,7 +85,7 @@ public final class MatchBenchmark {
 
     /** Runs the benchmark of a map and a trip. */
     public static Figures run(Path osm, RoadProfile profile, Trajectory trip, MatchOptions options,
-                              List<Variant> variants, Settings settings) throws IOException {
+                              List<Strategy> variants, Settings settings) throws IOException {
         long bytes = Files.size(osm);
         double sax = Double.POSITIVE_INFINITY;
         double load = Double.POSITIVE_INFINITY;
@@ -107,26 +108,27 @@ public final class MatchBenchmark {
         gc();
         Runtime rt = Runtime.getRuntime();
         double heapMb = (rt.totalMemory() - rt.freeMemory()) / 1e6;
-        Map<Variant, VariantFigures> out = new LinkedHashMap<>();
+        Map<Strategy, VariantFigures> out = new LinkedHashMap<>();
         MatchOptions scan = options.withStp(options.stp().withIndex(SegmentIndex.NONE));
         // every variant is warmed up before any is measured: they share the window stage, which
         // the first one measured would otherwise find less compiled than the others do
-        for (Variant v : variants) {
+        for (Strategy v : variants) {
             for (int pass = 0; pass < settings.warmupPasses(); pass++) {
-                Stepper m = stepper(network, options, v);
+                MatchLoop m = new MatchLoop(MapMatching.matcher(network, v, options));
                 for (GpsFix fix : trip.fixes()) {
-                    m.update(fix);
+                    m.feed(fix);
                 }
+                m.finish();
             }
         }
-        for (Variant v : variants) {
+        for (Strategy v : variants) {
             out.put(v, measure(network, trip, options, scan, v, settings));
         }
         return new Figures(bytes, load, sax, pairedRatio, heapMb, network.edges().size(), trip.size(), out);
     }
 
     private static VariantFigures measure(RoadNetwork network, Trajectory trip, MatchOptions indexed,
-                                          MatchOptions scan, Variant v, Settings s) {
+                                          MatchOptions scan, Strategy v, Settings s) {
         List<GpsFix> fixes = trip.fixes();
         int perPass = Math.max(0, fixes.size() - 2);
         long[] latencies = new long[perPass * s.measuredPasses()];
@@ -134,17 +136,18 @@ public final class MatchBenchmark {
         long total = 0;
         // one more unmeasured pass right before, so that the variant's own code is the hot one
         for (int pass = -1; pass < s.measuredPasses(); pass++) {
-            Stepper m = stepper(network, indexed, v);
+            MatchLoop m = new MatchLoop(MapMatching.matcher(network, v, indexed));
             boolean measured = pass >= 0;
             long passStart = System.nanoTime();
             for (int i = 0; i < fixes.size(); i++) {
                 long t0 = System.nanoTime();
-                m.update(fixes.get(i));
+                m.feed(fixes.get(i));
                 long dt = System.nanoTime() - t0;
                 if (measured && i >= 2) {
                     latencies[n++] = dt;
                 }
             }
+            m.finish();
             if (measured) {
                 total += System.nanoTime() - passStart;
             }
@@ -153,11 +156,11 @@ public final class MatchBenchmark {
         double pointsPerS = n / (total / 1e9);
         // the full scan: a prefix of the trip, after a short warm-up on its first points
         int scanPoints = Math.min(s.fullScanPoints(), fixes.size());
-        Stepper warm = stepper(network, scan, v);
+        Matcher warm = MapMatching.matcher(network, v, scan);
         for (int i = 0; i < Math.min(20, scanPoints); i++) {
             warm.update(fixes.get(i));
         }
-        Stepper m = stepper(network, scan, v);
+        Matcher m = MapMatching.matcher(network, v, scan);
         long t0 = System.nanoTime();
         for (int i = 0; i < scanPoints; i++) {
             m.update(fixes.get(i));
@@ -165,20 +168,6 @@ public final class MatchBenchmark {
         double scanPerS = Math.max(0, scanPoints - 2) / ((System.nanoTime() - t0) / 1e9);
         return new VariantFigures(pointsPerS, percentile(latencies, n, 0.50) / 1e3,
                 percentile(latencies, n, 0.99) / 1e3, scanPerS);
-    }
-
-    /** One strategy's step per arriving fix. */
-    private interface Stepper {
-        void update(GpsFix fix);
-    }
-
-    private static Stepper stepper(RoadNetwork network, MatchOptions options, Variant v) {
-        if (v == Variant.TP) {
-            TopologyMatcher tp = new TopologyMatcher(network, options.tp(), options.stp());
-            return tp::update;
-        }
-        OnlineMatcher m = new OnlineMatcher(network, options, List.of(v));
-        return m::update;
     }
 
     private static double percentile(long[] sorted, int n, double q) {

@@ -3,9 +3,10 @@ package io.github.stpiwc.cli;
 import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
+import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.bench.MatchBenchmark;
 import io.github.stpiwc.gpx.AtomicFile;
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripReader;
 import java.io.IOException;
@@ -22,6 +23,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
 
 /** {@code bench}: load and matching speed on a map and a trip. */
@@ -67,11 +69,11 @@ final class BenchCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         if (loadRuns < 1 || warmup < 0 || passes < 1 || fullScanPoints < 3) {
-            throw new IllegalArgumentException("--load-runs and --passes must be >= 1, --warmup >= 0, "
+            throw new ParameterException(spec.commandLine(), "--load-runs and --passes must be >= 1, --warmup >= 0, "
                     + "--full-scan-points >= 3");
         }
         Trajectory t = new TripReader(matching.tripOptions()).read(trip);
-        MatchCommand.requireMatchable(t);
+        MapMatching.requireMatchable(t);
         if (!Files.isRegularFile(osm)) {
             throw new io.github.stpiwc.InputException(osm, 0, 0, "no such file");
         }
@@ -86,7 +88,7 @@ final class BenchCommand implements Callable<Integer> {
                 f.loadS() / f.saxOnlyS(), loadRuns, f.pairedRatio(), f.heapAfterLoadMb());
         out.println("| variant | points/s | p50 us | p99 us | full-scan points/s | index / full scan |");
         out.println("|---|---|---|---|---|---|");
-        for (Map.Entry<Variant, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {
+        for (Map.Entry<Strategy, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {
             MatchBenchmark.VariantFigures v = e.getValue();
             out.printf(Locale.ROOT, "| %s | %.0f | %.2f | %.2f | %.0f | %.0fx |%n", e.getKey().code(), v.pointsPerS(),
                     v.p50Us(), v.p99Us(), v.fullScanPointsPerS(), v.pointsPerS() / v.fullScanPointsPerS());
@@ -120,7 +122,7 @@ final class BenchCommand implements Callable<Integer> {
             g.writeNumberField("load_to_sax_paired_median", f.pairedRatio());
             g.writeNumberField("heap_after_load_mb", f.heapAfterLoadMb());
             g.writeObjectFieldStart("variants");
-            for (Map.Entry<Variant, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {
+            for (Map.Entry<Strategy, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {
                 g.writeObjectFieldStart(e.getKey().code());
                 g.writeNumberField("points_per_s", e.getValue().pointsPerS());
                 g.writeNumberField("p50_us", e.getValue().p50Us());

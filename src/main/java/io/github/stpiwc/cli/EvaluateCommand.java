@@ -1,6 +1,8 @@
 package io.github.stpiwc.cli;
 
-import io.github.stpiwc.InputException;
+import io.github.stpiwc.api.MapMatching;
+import io.github.stpiwc.api.MatchOptions;
+import io.github.stpiwc.eval.Dataset;
 import io.github.stpiwc.eval.DatasetReport;
 import io.github.stpiwc.eval.Evaluator;
 import io.github.stpiwc.eval.GroundTruth;
@@ -8,25 +10,22 @@ import io.github.stpiwc.eval.ReportFormats;
 import io.github.stpiwc.eval.TrackReport;
 import io.github.stpiwc.eval.VariantScore;
 import io.github.stpiwc.gpx.AtomicFile;
-import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.matching.MatchResult;
-import io.github.stpiwc.matching.TripMatcher;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
-import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.report.Evaluation;
 import io.github.stpiwc.report.ReportInput;
 import io.github.stpiwc.trajectory.Trajectory;
-import io.github.stpiwc.trajectory.TripReader;
-import java.io.IOException;
 import java.io.PrintWriter;
-import java.nio.file.DirectoryStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.EnumSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
 import java.util.concurrent.Callable;
 import me.tongfei.progressbar.ProgressBar;
 import me.tongfei.progressbar.ProgressBarBuilder;
@@ -58,7 +57,7 @@ final class EvaluateCommand implements Callable<Integer> {
         Path truth;
     }
 
-    static final class Dataset {
+    static final class DatasetOptions {
         @Option(names = "--dataset", required = true, paramLabel = "DIR",
                 description = "Folder of track folders, each with map.osm, track.csv and ground_truth_route.csv.")
         Path dir;
@@ -77,7 +76,7 @@ final class EvaluateCommand implements Callable<Integer> {
         Single single;
 
         @ArgGroup(exclusive = false)
-        Dataset dataset;
+        DatasetOptions dataset;
     }
 
     @Spec
@@ -111,32 +110,37 @@ final class EvaluateCommand implements Callable<Integer> {
             throw new ParameterException(spec.commandLine(),
                     "--html draws one trip: use it with --osm, --trip and --truth, not with --dataset");
         }
-        Evaluator evaluator = new Evaluator(matching.matchOptions());
-        var variants = matching.variantSet();
+        MatchOptions options = matching.matchOptions();
+        Evaluator evaluator = new Evaluator(options);
+        Set<Strategy> strategies = matching.variantSet();
+        Set<Strategy> scored = EnumSet.noneOf(Strategy.class);
+        scored.addAll(strategies);
+        if (!noNearest) {
+            scored.add(Strategy.NEAREST);
+        }
         var tripOptions = matching.tripOptions();
-        OsmReader reader = new OsmReader(matching.roadProfile());
-        List<Track> tracks = source.single != null
-                ? List.of(new Track(source.single.trip.getFileName().toString(), source.single.osm, source.single.trip,
-                        source.single.truth))
-                : listTracks(source.dataset);
+        List<Dataset.Track> tracks = source.single != null
+                ? List.of(new Dataset.Track(source.single.trip.getFileName().toString(), source.single.osm,
+                        source.single.trip, source.single.truth))
+                : Dataset.tracks(source.dataset.dir, source.dataset.tracks, source.dataset.exclude);
         List<TrackReport> reports = new ArrayList<>();
         try (ProgressBar bar = progressBar(tracks.size())) {
-            for (Track t : tracks) {
-                RoadNetwork network = reader.read(t.osm);
-                Trajectory trip = new TripReader(tripOptions).read(t.trip);
-                MatchCommand.requireMatchable(trip);
-                GroundTruth truth = GroundTruth.read(t.truth);
-                Map<Variant, MatchResult> results = variants.isEmpty() ? Map.of()
-                        : new TripMatcher(network, matching.matchOptions()).match(trip, variants);
-                TrackReport trackReport = evaluator.evaluate(t.name, network, trip, truth, results, !noNearest);
+            for (Dataset.Track t : tracks) {
+                RoadNetwork network = MapMatching.loadNetwork(t.osm(), matching.roadProfile()).network();
+                Trajectory trip = MapMatching.readTrip(t.trip(), tripOptions);
+                GroundTruth truth = GroundTruth.read(t.truth());
+                Map<Strategy, MatchResult> results = MapMatching.match(network, trip, scored, options);
+                TrackReport trackReport = evaluator.evaluate(t.name(), network, trip, truth, results);
                 reports.add(trackReport);
                 if (html != null) {
-                    MatchCommand.writeHtml(out, html, new ReportInput(t.name, network, trip, results,
+                    Map<Strategy, MatchResult> drawn = new EnumMap<>(results);
+                    drawn.keySet().retainAll(strategies);
+                    MatchCommand.writeHtml(out, html, new ReportInput(t.name(), network, trip, drawn,
                             new Evaluation(truth, trackReport)));
                 }
                 if (bar != null) {
                     bar.step();
-                    bar.setExtraMessage(t.name);
+                    bar.setExtraMessage(t.name());
                 }
             }
         }
@@ -149,7 +153,7 @@ final class EvaluateCommand implements Callable<Integer> {
                 out.println();
             }
             out.println("Goodness % (share of judged points on the true route) per track:");
-            out.println(perTrackTable(report));
+            out.println(ReportFormats.perTrackTable(report));
         }
         Map<String, Double> medians = new LinkedHashMap<>();
         for (String m : report.matchers()) {
@@ -168,67 +172,11 @@ final class EvaluateCommand implements Callable<Integer> {
         return ExitCodes.OK;
     }
 
-    private static String perTrackTable(DatasetReport report) {
-        StringBuilder sb = new StringBuilder("| track    | points |");
-        List<String> matchers = report.matchers();
-        for (String m : matchers) {
-            sb.append(String.format(Locale.ROOT, " %7s |", m));
-        }
-        sb.append('\n').append("|----------|--------|");
-        sb.append("---------|".repeat(matchers.size())).append('\n');
-        for (TrackReport t : report.tracks()) {
-            VariantScore first = t.scores().values().iterator().next();
-            sb.append(String.format(Locale.ROOT, "| %-8s | %6d |", t.track(), first.judged()));
-            for (String m : matchers) {
-                VariantScore s = t.scores().get(m);
-                sb.append(String.format(Locale.ROOT, " %7.2f |", s == null ? Double.NaN : s.goodnessPct()));
-            }
-            sb.append('\n');
-        }
-        return sb.toString();
-    }
-
     private ProgressBar progressBar(int total) {
         if (System.console() == null || total < 2) {
             return null;
         }
         return new ProgressBarBuilder().setTaskName("tracks").setInitialMax(total)
                 .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(250).build();
-    }
-
-    private record Track(String name, Path osm, Path trip, Path truth) {
-    }
-
-    private static List<Track> listTracks(Dataset d) {
-        if (!Files.isDirectory(d.dir)) {
-            throw new InputException(d.dir, 0, 0, "not a folder");
-        }
-        List<Track> out = new ArrayList<>();
-        try (DirectoryStream<Path> s = Files.newDirectoryStream(d.dir, Files::isDirectory)) {
-            for (Path p : s) {
-                String name = p.getFileName().toString();
-                if ((d.tracks == null || d.tracks.contains(name)) && (d.exclude == null || !d.exclude.contains(name))
-                        && Files.exists(p.resolve("map.osm")) && Files.exists(p.resolve("track.csv"))
-                        && Files.exists(p.resolve("ground_truth_route.csv"))) {
-                    out.add(new Track(name, p.resolve("map.osm"), p.resolve("track.csv"),
-                            p.resolve("ground_truth_route.csv")));
-                }
-            }
-        } catch (IOException e) {
-            throw new InputException(d.dir, 0, 0, "cannot list: " + e.getMessage());
-        }
-        out.sort((a, b) -> a.name.compareTo(b.name));
-        if (d.tracks != null) {
-            for (String want : d.tracks) {
-                if (out.stream().noneMatch(t -> t.name.equals(want))) {
-                    throw new InputException(d.dir.resolve(want), 0, 0,
-                            "no such track folder (with map.osm, track.csv and ground_truth_route.csv)");
-                }
-            }
-        }
-        if (out.isEmpty()) {
-            throw new InputException(d.dir, 0, 0, "no track folder with map.osm, track.csv and ground_truth_route.csv");
-        }
-        return out;
     }
 }

@@ -1,8 +1,10 @@
 package io.github.stpiwc.cli;
 
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.api.TripTooShortException;
 import io.github.stpiwc.gpx.OutputException;
 import java.io.PrintWriter;
+import java.util.Arrays;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
@@ -22,18 +24,29 @@ public final class Main implements Runnable {
         throw new CommandLine.ParameterException(spec.commandLine(), "choose a command: match, evaluate, bench");
     }
 
+    @CommandLine.Option(names = "--debug", scope = CommandLine.ScopeType.INHERIT,
+            description = "On an internal error, also print its stack trace.")
+    boolean debug;
+
     public static void main(String[] args) {
         System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
     }
 
     /** Runs a command line with the given streams and returns its exit code, never throwing. */
     public static int run(String[] args, PrintWriter out, PrintWriter err) {
+        boolean debug = Arrays.asList(args).contains("--debug");
         CommandLine cli = new CommandLine(new Main());
         cli.setOut(out);
         cli.setErr(err);
+        cli.setCaseInsensitiveEnumValuesAllowed(true);
+        cli.setDefaultValueProvider(new Defaults());
         cli.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
-            commandLine.getErr().println("stp-iwc: " + oneLine(e));
-            commandLine.getErr().flush();
+            PrintWriter w = commandLine.getErr();
+            w.println("stp-iwc: " + oneLine(e));
+            if (exitCodeOf(e) == ExitCodes.INTERNAL && debug) {
+                e.printStackTrace(w);
+            }
+            w.flush();
             return exitCodeOf(e);
         });
         cli.setParameterExceptionHandler((e, args1) -> {
@@ -49,6 +62,7 @@ public final class Main implements Runnable {
         return code;
     }
 
+    /** Bad input 3, output 4, a trip too short 5; anything else is an internal error (1). */
     static int exitCodeOf(Exception e) {
         if (e instanceof InputException) {
             return ExitCodes.BAD_INPUT;
@@ -56,20 +70,24 @@ public final class Main implements Runnable {
         if (e instanceof OutputException) {
             return ExitCodes.OUTPUT;
         }
-        if (e instanceof NothingToMatchException) {
+        if (e instanceof TripTooShortException) {
             return ExitCodes.NOTHING_TO_MATCH;
-        }
-        if (e instanceof IllegalArgumentException) {
-            return ExitCodes.USAGE;
         }
         return ExitCodes.INTERNAL;
     }
 
     private static String oneLine(Exception e) {
-        if (e instanceof InputException || e instanceof OutputException || e instanceof NothingToMatchException
-                || e instanceof IllegalArgumentException) {
+        if (e instanceof InputException ie) {
+            return ie.messageWithRemedy(switch (ie.remedy()) {
+                case NONE -> "";
+                case SKIP_BAD_ROWS -> " (or use --skip-bad-rows)";
+                case PROFILE_ALL -> " (try --profile all)";
+            });
+        }
+        if (e instanceof OutputException || e instanceof TripTooShortException) {
             return String.valueOf(e.getMessage()).replace('\n', ' ');
         }
-        return "internal error (" + e + "); please report it with the command line that caused it";
+        return "internal error (" + String.valueOf(e).replace('\n', ' ')
+                + "); please report it with the command line that caused it (--debug prints the stack trace)";
     }
 }

@@ -1,21 +1,19 @@
 package io.github.stpiwc.cli;
 
+import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.gpx.GpxWriter;
 import io.github.stpiwc.gpx.MatchesCsv;
 import io.github.stpiwc.gpx.OutputDirectory;
 import io.github.stpiwc.gpx.OutputException;
-import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
-import io.github.stpiwc.matching.TripMatcher;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.LoadedNetwork;
 import io.github.stpiwc.osm.OsmLoadReport;
-import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.report.HtmlReport;
 import io.github.stpiwc.report.ReportInput;
 import io.github.stpiwc.trajectory.Trajectory;
-import io.github.stpiwc.trajectory.TripReader;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -78,11 +76,11 @@ final class MatchCommand implements Callable<Integer> {
         var tripOptions = matching.tripOptions();
         var profile = matching.roadProfile();
         try (OutputDirectory dir = OutputDirectory.open(out, LocalDateTime.now())) {
-            Trajectory t = new TripReader(tripOptions).read(trip);
-            requireMatchable(t);
-            LoadedNetwork loaded = new OsmReader(profile).load(osm);
+            Trajectory t = MapMatching.readTrip(trip, tripOptions);
+            MapMatching.requireMatchable(t);
+            LoadedNetwork loaded = MapMatching.loadNetwork(osm, profile);
             RoadNetwork network = loaded.network();
-            Map<Variant, MatchResult> results = new TripMatcher(network, options).match(t, variants);
+            Map<Strategy, MatchResult> results = MapMatching.match(network, t, variants, options);
             int files = 0;
             if (!noGpx) {
                 for (MatchResult r : results.values()) {
@@ -124,7 +122,7 @@ final class MatchCommand implements Callable<Integer> {
      * When no variant matched a single point and the trip lies wholly outside the map's roads, says
      * so on stderr: the run is not wrong, but the map is most likely not the trip's.
      */
-    private void warnIfNowhereNear(PrintWriter err, Map<Variant, MatchResult> results, Trajectory t,
+    private void warnIfNowhereNear(PrintWriter err, Map<Strategy, MatchResult> results, Trajectory t,
                                    RoadNetwork network) {
         for (MatchResult r : results.values()) {
             if (r.matched() > 0) {
@@ -156,26 +154,17 @@ final class MatchCommand implements Callable<Integer> {
         stdout.printf(Locale.ROOT, "wrote the HTML report %s (%.1f MB in %.0f ms)%n", file, bytes / 1e6, nanos / 1e6);
     }
 
-    /** Refuses a trip of fewer than three fixes, naming how many rows were skipped as bad. */
-    static void requireMatchable(Trajectory t) {
-        if (t.size() < 3) {
-            throw new NothingToMatchException(t.source() + ": " + t.size() + " point" + (t.size() == 1 ? "" : "s")
-                    + (t.skippedRows() > 0 ? " (" + t.skippedRows() + " bad rows skipped)" : "")
-                    + ": nothing to match (STP-IWC needs at least 3: the window of two fixes matches the third)");
-        }
-    }
-
     /** One line per variant: points asked, matched, unmatched (and why), TP's restarts, matching time. */
     static String summaryLine(MatchResult r) {
         int asked = r.points().size();
         int matched = r.matched();
         StringBuilder sb = new StringBuilder(String.format(Locale.ROOT, "%-4s %d points, %d matched, %d unmatched",
-                r.variant().code() + ":", asked, matched, asked - matched));
+                r.strategy().code() + ":", asked, matched, asked - matched));
         if (asked > matched) {
             sb.append(String.format(Locale.ROOT, " (%d no candidate, %d time not increasing)", r.noCandidate(),
                     r.timeNotIncreasing()));
         }
-        if (!r.variant().isThesisVariant()) {
+        if (r.strategy().followsPath()) {
             sb.append(String.format(Locale.ROOT, ", %d restart%s", r.restarts(), r.restarts() == 1 ? "" : "s"));
         }
         sb.append(String.format(Locale.ROOT, ", %.1f ms", r.totalNanos() / 1e6));

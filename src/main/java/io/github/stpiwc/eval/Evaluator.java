@@ -1,11 +1,10 @@
 package io.github.stpiwc.eval;
 
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchResult;
-import io.github.stpiwc.matching.NearestRoadMatcher;
 import io.github.stpiwc.matching.SegmentChoice;
-import io.github.stpiwc.matching.TripMatcher;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
@@ -17,13 +16,11 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * Automates the thesis's validation (section 4.3): matches a trip with each variant asked, and the
- * {@code nearest} reference, and scores points 2 .. n-1 against the true route (spec section 11).
+ * Automates the thesis's validation (section 4.3): matches a trip with each strategy asked (the
+ * nearest-road reference among them where asked) and scores points 2 .. n-1 against the true route
+ * (spec section 11).
  */
 public final class Evaluator {
-
-    /** The name of the nearest-segment reference row. */
-    public static final String NEAREST = "nearest";
 
     /** The first point every matcher is judged on: the thesis variants cannot match points 0 and 1. */
     public static final int FIRST_JUDGED_INDEX = 2;
@@ -36,34 +33,28 @@ public final class Evaluator {
 
     /** Evaluates one track. */
     public TrackReport evaluate(String track, RoadNetwork network, Trajectory trip, GroundTruth truth,
-                                Collection<Variant> variants, boolean withNearest) {
-        Map<Variant, MatchResult> results = variants.isEmpty() ? Map.of()
-                : new TripMatcher(network, options).match(trip, variants);
-        return evaluate(track, network, trip, truth, results, withNearest);
+                                Collection<Strategy> strategies) {
+        return evaluate(track, network, trip, truth, strategies.isEmpty() ? Map.of()
+                : MapMatching.match(network, trip, strategies, options));
     }
 
     /**
-     * Evaluates one track whose variants were already matched (with this evaluator's options), so
+     * Evaluates one track whose strategies were already matched (with this evaluator's options), so
      * that the caller can reuse the match results, for instance to draw them.
      *
-     * @param results the result of each variant to score, in report order
+     * @param results the result of each strategy to score, in report order
      */
     public TrackReport evaluate(String track, RoadNetwork network, Trajectory trip, GroundTruth truth,
-                                Map<Variant, MatchResult> results, boolean withNearest) {
+                                Map<Strategy, MatchResult> results) {
         RouteJudge judge = new RouteJudge(truth, network);
         int[] nearestTrue = judge.nearestTrueSegments(trip);
         Map<String, VariantScore> scores = new LinkedHashMap<>();
         List<PointScore> points = new ArrayList<>();
         for (MatchResult r : results.values()) {
-            scores.put(r.variant().code(), score(track, r.variant().code(), judge, nearestTrue, r.points(), points));
-        }
-        if (withNearest && trip.size() > FIRST_JUDGED_INDEX) {
-            List<NearestRoadMatcher.Snap> snaps = new NearestRoadMatcher(network).match(trip, FIRST_JUDGED_INDEX);
-            scores.put(NEAREST, score(track, NEAREST, judge, nearestTrue, snaps, points));
+            scores.put(r.strategy().code(), score(track, r.strategy().code(), judge, nearestTrue, r.points(), points));
         }
         return new TrackReport(track, scores, points);
     }
-
     /**
      * Scores the points a matcher was asked, adding each judged one to {@code points};
      * {@code nearestTrue} is {@link RouteJudge#nearestTrueSegments} of the trip.

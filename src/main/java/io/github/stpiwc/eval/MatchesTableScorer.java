@@ -1,6 +1,7 @@
 package io.github.stpiwc.eval;
 
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.gpx.MatchesCsv.Column;
 import io.github.stpiwc.matching.SegmentChoice;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
@@ -51,19 +52,20 @@ public final class MatchesTableScorer {
         CSVFormat format = CSVFormat.DEFAULT.builder().setHeader().setSkipHeaderRecord(true).get();
         try (Reader r = Files.newBufferedReader(matchesCsv); CSVParser p = CSVParser.parse(r, format)) {
             for (CSVRecord rec : p) {
-                String variant = rec.get("variant");
-                int index = Integer.parseInt(rec.get("index"));
+                String variant = Column.VARIANT.of(rec);
+                int index = Integer.parseInt(Column.INDEX.of(rec));
                 if (index < 0 || index >= trip.size()) {
                     throw new InputException(matchesCsv, p.getCurrentLineNumber(), 0,
                             "index " + index + " is not a point of " + trip.source());
                 }
                 RoadEdge e = null;
-                if (!rec.get("way_id").isEmpty()) {
-                    e = byWaySegment.get(new WaySegment(Long.parseLong(rec.get("way_id")),
-                            Integer.parseInt(rec.get("segment_index"))));
+                String way = Column.WAY_ID.of(rec);
+                if (!way.isEmpty()) {
+                    String segment = Column.SEGMENT_INDEX.of(rec);
+                    e = byWaySegment.get(new WaySegment(Long.parseLong(way), Integer.parseInt(segment)));
                     if (e == null) {
                         throw new InputException(matchesCsv, p.getCurrentLineNumber(), 0,
-                                "way " + rec.get("way_id") + " segment " + rec.get("segment_index") + " is not in the map");
+                                "way " + way + " segment " + segment + " is not in the map");
                     }
                 }
                 rows.computeIfAbsent(variant, k -> new ArrayList<>()).add(new Row(trip.fixes().get(index), e));

@@ -9,6 +9,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.format.DateTimeFormatter;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.apache.commons.csv.CSVFormat;
@@ -42,6 +43,27 @@ public final class ReportFormats {
             sb.append(String.format(Locale.ROOT, "| %-8s | %8d | %9d | %5d | %10.2f | %11.2f |%s %6d | %8d | %9d | %7.1f | %7.1f |%n",
                     e.getKey(), s.position(), s.direction(), s.wrong(), s.goodnessPct(), s.directionPct(), median,
                     s.judged(), s.unjudged(), s.unmatched(), s.p50Us(), s.p99Us()));
+        }
+        return sb.toString();
+    }
+
+    /** Goodness % per track and matcher, one row per track, as a text table. */
+    public static String perTrackTable(DatasetReport report) {
+        StringBuilder sb = new StringBuilder("| track    | points |");
+        List<String> matchers = report.matchers();
+        for (String m : matchers) {
+            sb.append(String.format(Locale.ROOT, " %7s |", m));
+        }
+        sb.append('\n').append("|----------|--------|");
+        sb.append("---------|".repeat(matchers.size())).append('\n');
+        for (TrackReport t : report.tracks()) {
+            VariantScore first = t.scores().values().iterator().next();
+            sb.append(String.format(Locale.ROOT, "| %-8s | %6d |", t.track(), first.judged()));
+            for (String m : matchers) {
+                VariantScore s = t.scores().get(m);
+                sb.append(String.format(Locale.ROOT, " %7.2f |", s == null ? Double.NaN : s.goodnessPct()));
+            }
+            sb.append('\n');
         }
         return sb.toString();
     }

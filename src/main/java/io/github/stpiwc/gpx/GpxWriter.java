@@ -29,14 +29,14 @@ public final class GpxWriter {
 
     /**
      * The thesis's file name: {@code yyyy_MM_dd_HH_mm_ss_XX_candidates_number_N.gpx}, with the run's
-     * stamp, the variant code XX and the window counter N. TP, which also matches points 0 and 1 (no
-     * window counter), names its files by point index: {@code yyyy_MM_dd_HH_mm_ss_TP_point_I.gpx}.
+     * stamp, the variant code XX and the window counter N. A strategy without an STP window step (TP,
+     * which also matches points 0 and 1) names its files by point index: {@code yyyy_MM_dd_HH_mm_ss_TP_point_I.gpx}.
      */
     public static String fileName(String runStamp, MatchedPoint p) {
-        if (!p.variant().isThesisVariant()) {
-            return runStamp + "_" + p.variant().code() + "_point_" + p.fix().index() + ".gpx";
+        if (!p.hasWindowCounter()) {
+            return runStamp + "_" + p.strategy().code() + "_point_" + p.fix().index() + ".gpx";
         }
-        return runStamp + "_" + p.variant().code() + "_candidates_number_" + p.windowCounter() + ".gpx";
+        return runStamp + "_" + p.strategy().code() + "_candidates_number_" + p.windowCounter() + ".gpx";
     }
 
     /** Writes the file of a matched point. */
@@ -54,7 +54,8 @@ public final class GpxWriter {
             x.writeAttribute("creator", "stp-iwc");
             x.writeCharacters("\n");
             x.writeStartElement("metadata");
-            element(x, "name", p.variant().code() + " candidates number " + p.windowCounter());
+            element(x, "name", p.strategy().code() + (p.hasWindowCounter() ? " candidates number " + p.windowCounter()
+                    : " point " + p.fix().index()));
             element(x, "desc", String.format(Locale.ROOT,
                     "point %d, %d candidate(s), way %d segment %d, score %s, d %.2f m",
                     p.fix().index(), p.candidates(), p.segment().wayId(), p.segment().segmentIndex(),

@@ -12,6 +12,7 @@ import java.util.Collection;
 import java.util.Locale;
 import org.apache.commons.csv.CSVFormat;
 import org.apache.commons.csv.CSVPrinter;
+import org.apache.commons.csv.CSVRecord;
 
 /**
  * The per-point table of a run, {@code matches.csv} (spec section 10): one row per variant and point
@@ -20,9 +21,33 @@ import org.apache.commons.csv.CSVPrinter;
  */
 public final class MatchesCsv {
 
-    /** The columns, in order. */
-    public static final String[] HEADER = {"index", "timestamp", "lat", "lon", "variant", "candidates", "way_id",
-        "segment_index", "source_node", "target_node", "weight", "d_m", "a_rad", "b_rad", "w_d", "status"};
+    /** The columns, in order: the one definition the writer and every reader of the table use. */
+    public enum Column {
+        INDEX, TIMESTAMP, LAT, LON, VARIANT, CANDIDATES, WAY_ID, SEGMENT_INDEX, SOURCE_NODE, TARGET_NODE, WEIGHT,
+        D_M, A_RAD, B_RAD, W_D, STATUS;
+
+        /** The name in the header. */
+        public String header() {
+            return name().toLowerCase(Locale.ROOT);
+        }
+
+        /** This column's value in a row read with the header. */
+        public String of(CSVRecord row) {
+            return row.get(header());
+        }
+    }
+
+    /** The header, in column order. */
+    public static final String[] HEADER = header();
+
+    private static String[] header() {
+        Column[] c = Column.values();
+        String[] h = new String[c.length];
+        for (int i = 0; i < c.length; i++) {
+            h[i] = c[i].header();
+        }
+        return h;
+    }
 
     private MatchesCsv() {
     }
@@ -37,7 +62,7 @@ public final class MatchesCsv {
                     boolean m = p.isMatched();
                     out.printRecord(p.fix().index(), DateTimeFormatter.ISO_INSTANT.format(p.fix().time()),
                             GpxWriter.coordinate(p.fix().latDeg()), GpxWriter.coordinate(p.fix().lonDeg()),
-                            p.variant().code(), p.candidates(),
+                            p.strategy().code(), p.candidates(),
                             m ? p.segment().wayId() : "", m ? p.segment().segmentIndex() : "",
                             m ? p.source().osmId() : "", m ? p.target().osmId() : "",
                             number(p.score()), number(p.distanceM()), number(p.aRad()), number(p.bRad()),

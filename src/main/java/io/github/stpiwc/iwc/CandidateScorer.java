@@ -22,7 +22,6 @@ public interface CandidateScorer {
             case GV -> new GeneralizedScorer();
             case AV -> new AdvancedScorer(parameters.epsDistanceM(), parameters.epsAngleRad());
             case IWC -> new ClassicIwcScorer(parameters.epsDistanceM(), parameters.epsAngleRad());
-            case TP -> throw new IllegalArgumentException("TP matches along the network, not point by point");
         };
     }
 }

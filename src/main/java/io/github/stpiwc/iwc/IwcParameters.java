@@ -11,10 +11,10 @@ public record IwcParameters(double constantWd, double epsDistanceM, double epsAn
 
     public IwcParameters {
         if (!(constantWd >= 0 && constantWd <= 1)) {
-            throw new IllegalArgumentException("--wd must be in [0, 1], got " + constantWd);
+            throw new IllegalArgumentException("constantWd must be in [0, 1], got " + constantWd);
         }
         if (!(epsDistanceM > 0) || !(epsAngleRad > 0)) {
-            throw new IllegalArgumentException("epsilon floors must be > 0");
+            throw new IllegalArgumentException("epsDistanceM and epsAngleRad must be > 0, got " + epsDistanceM + " and " + epsAngleRad);
         }
     }
 

@@ -22,6 +22,11 @@ public final class LastHeading {
         return rad;
     }
 
+    /** Sets h, as a snapshot of the trip held it [rad]; {@code NaN}: undefined. */
+    public void restore(double headingRad) {
+        rad = headingRad;
+    }
+
     /** h [rad], {@code NaN} while undefined. */
     public double rad() {
         return rad;

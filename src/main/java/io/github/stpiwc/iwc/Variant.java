@@ -1,61 +1,58 @@
 package io.github.stpiwc.iwc;
 
-import java.util.EnumSet;
+import io.github.stpiwc.matching.Strategy;
 
 /**
- * The matching strategies by their file-name codes: the four IWC variants of the thesis (sections
- * 3.2 and 3.3), which score each point alone, and TP, which matches along the road network.
+ * The four IWC variants of the thesis (sections 3.2 and 3.3), which score each point alone among
+ * the candidates of its STP window.
  */
 public enum Variant {
     /** IWC with constant weights, thesis section 3.3.1, Algorithm 4. */
-    S0("S0"),
+    S0(Strategy.S0),
     /** Generalized IWC, thesis section 3.3.2, Algorithm 5. */
-    GV("GV"),
+    GV(Strategy.GV),
     /** Advanced IWC, thesis section 3.3.3, Algorithm 6. */
-    AV("AV"),
+    AV(Strategy.AV),
     /** Classic STP-IWC, thesis section 3.2, Algorithm 3. */
-    IWC("iwc"),
-    /** Topology-aware matching beyond the thesis: a Viterbi path over the road network (package tp). */
-    TP("TP");
+    IWC(Strategy.IWC);
 
-    private final String code;
+    private final Strategy strategy;
 
-    Variant(String code) {
-        this.code = code;
+    Variant(Strategy strategy) {
+        this.strategy = strategy;
+    }
+
+    /** The strategy this variant is. */
+    public Strategy strategy() {
+        return strategy;
     }
 
     /** The code in file names and tables: S0, GV, AV or iwc. */
     public String code() {
-        return code;
+        return strategy.code();
     }
 
     /** Whether the variant's score is a cost (lower wins) rather than a weight (higher wins). */
     public boolean lowerWins() {
-        return this == S0 || this == GV;
+        return strategy.lowerWins();
     }
 
-    /** The variant of a code, case-insensitive. */
-    public static Variant ofCode(String code) {
+    /**
+     * The variant a strategy is.
+     *
+     * @throws IllegalArgumentException when the strategy is not one of the thesis's four variants
+     */
+    public static Variant of(Strategy s) {
         for (Variant v : values()) {
-            if (v.code.equalsIgnoreCase(code.trim())) {
+            if (v.strategy == s) {
                 return v;
             }
         }
-        throw new IllegalArgumentException("unknown variant '" + code + "': choose one of S0, GV, AV, iwc, TP, all");
-    }
-
-    /** The thesis's four variants: S0, GV, AV, iwc. */
-    public static EnumSet<Variant> thesisVariants() {
-        return EnumSet.of(S0, GV, AV, IWC);
-    }
-
-    /** Whether this is one of the thesis's four variants, scored point by point in the STP window. */
-    public boolean isThesisVariant() {
-        return this != TP;
+        throw new IllegalArgumentException(s + " is not one of the thesis's variants S0, GV, AV, iwc");
     }
 
     @Override
     public String toString() {
-        return code;
+        return code();
     }
 }

@@ -1,16 +1,16 @@
 package io.github.stpiwc.matching;
 
-import io.github.stpiwc.iwc.Variant;
 import java.util.List;
 
 /**
- * The points one variant was asked to match in a trip, in trip order.
+ * The points one strategy matched in a trip, in trip order.
  *
- * @param variant the variant
- * @param points  one per point it was asked to match (2 .. n-1 for the thesis variants, all for TP)
- * @param restarts times a strategy with memory restarted its path (TP; 0 for the thesis variants)
+ * @param strategy the strategy
+ * @param points   one per point it matched (2 .. n-1 for the thesis variants, every point for TP and
+ *                 nearest)
+ * @param restarts times a strategy with a path restarted it (TP; 0 for the others)
  */
-public record MatchResult(Variant variant, List<MatchedPoint> points, int restarts) {
+public record MatchResult(Strategy strategy, List<MatchedPoint> points, int restarts) {
 
     public MatchResult {
         points = List.copyOf(points);

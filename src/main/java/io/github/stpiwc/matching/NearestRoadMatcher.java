@@ -1,17 +1,16 @@
 package io.github.stpiwc.matching;
 
+import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.GpsFix;
-import io.github.stpiwc.trajectory.Trajectory;
-import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The simplest matcher, point-to-curve (thesis section 1.3): each point snapped to the nearest
+ * The simplest matcher, point-to-curve (thesis section 1.3): each fix snapped to the nearest
  * segment, with no STP window and no memory. A reference that shows what each variant adds.
  */
-public final class NearestRoadMatcher {
+public final class NearestRoadMatcher implements Matcher {
 
     /** The first search radius; it doubles until a segment is found [m]. */
     private static final double FIRST_RADIUS_M = 25;
@@ -22,29 +21,48 @@ public final class NearestRoadMatcher {
         this.network = network;
     }
 
-    /**
-     * The nearest segment of every point from index {@code from} on.
-     *
-     * @return one snap per point, in trip order
-     */
-    public List<Snap> match(Trajectory trip, int from) {
-        List<Snap> out = new ArrayList<>(trip.size());
-        for (int i = from; i < trip.size(); i++) {
-            GpsFix fix = trip.fixes().get(i);
-            long t0 = System.nanoTime();
-            RoadEdge e = network.nearestSegment(fix.latDeg(), fix.lonDeg(), FIRST_RADIUS_M);
-            out.add(new Snap(fix, e, System.nanoTime() - t0));
-        }
-        return out;
+    @Override
+    public Strategy strategy() {
+        return Strategy.NEAREST;
     }
 
-    /**
-     * One snapped point.
-     *
-     * @param fix     the point
-     * @param segment the nearest segment
-     * @param nanos   time it took [ns]
-     */
-    public record Snap(GpsFix fix, RoadEdge segment, long nanos) implements SegmentChoice {
+    /** The nearest segment of the fix, at once; its travel direction is way order. */
+    @Override
+    public List<MatchedPoint> update(GpsFix fix) {
+        RoadEdge e = network.nearestSegment(fix.latDeg(), fix.lonDeg(), FIRST_RADIUS_M);
+        if (e == null) {
+            return List.of(MatchedPoint.unmatched(fix, MatchedPoint.NO_WINDOW, Strategy.NEAREST,
+                    MatchStatus.NO_CANDIDATE));
+        }
+        double d = RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()), fix.latDeg(),
+                fix.lonDeg(), e);
+        return List.of(new MatchedPoint(fix, MatchedPoint.NO_WINDOW, Strategy.NEAREST, MatchStatus.MATCHED, 1, e,
+                e.first(), e.second(), d, d, Double.NaN, Double.NaN, Double.NaN, 0));
+    }
+
+    @Override
+    public List<MatchedPoint> finish() {
+        return List.of();
+    }
+
+    /** Nothing is kept from fix to fix. */
+    @Override
+    public MatcherState snapshot() {
+        return new Stateless();
+    }
+
+    @Override
+    public void restore(MatcherState state) {
+        if (!(state instanceof Stateless)) {
+            throw new IllegalArgumentException("not a snapshot of " + Strategy.NEAREST + ": " + state.strategy());
+        }
+    }
+
+    /** The state of a matcher without memory. */
+    private record Stateless() implements MatcherState {
+        @Override
+        public Strategy strategy() {
+            return Strategy.NEAREST;
+        }
     }
 }

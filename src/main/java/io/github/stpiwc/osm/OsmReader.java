@@ -386,8 +386,8 @@ public final class OsmReader {
                             + first.wayId() + " here names " + first.nodeCount()
                             + " nodes, fewer than two of them in the file: is the extract cut?)");
                 }
-                throw new InputException(file, 0, 0, problem + (profile == RoadProfile.CAR && waysSeen > 0
-                        ? " (try --profile all)" : ""));
+                throw new InputException(file, 0, 0, problem, profile == RoadProfile.CAR && waysSeen > 0
+                        ? InputException.Remedy.PROFILE_ALL : InputException.Remedy.NONE);
             }
             return new LoadedNetwork(network, report);
         }

@@ -1,7 +1,7 @@
 package io.github.stpiwc.report;
 
 import io.github.stpiwc.eval.VariantScore;
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
 import java.util.Locale;
 import java.util.Map;
@@ -24,7 +24,7 @@ final class HtmlTables {
             layer(sb, "truth", "#f2b705", "True route");
         }
         layer(sb, "points", "#111111", String.format(Locale.ROOT, "GPS points (%,d)", in.trip().size()));
-        for (Variant v : in.results().keySet()) {
+        for (Strategy v : in.results().keySet()) {
             layer(sb, "variant:" + v.code(), LayerColours.of(v), v.code());
         }
         return sb.append("</fieldset>\n").toString();
@@ -37,12 +37,12 @@ final class HtmlTables {
     }
 
     /** Per variant: points asked, matched, without candidate, skipped for time order, matching time. */
-    static String summary(Map<Variant, MatchResult> results) {
+    static String summary(Map<Strategy, MatchResult> results) {
         StringBuilder sb = new StringBuilder("<table id=\"summary\"><caption>Matching</caption>\n<thead><tr>"
                 + "<th>variant</th><th>points</th><th>matched</th><th>no candidate</th>"
                 + "<th>time not increasing</th><th>matching time [ms]</th></tr></thead>\n<tbody>\n");
         for (MatchResult r : results.values()) {
-            sb.append("<tr><th>").append(Html.escape(r.variant().code())).append("</th>");
+            sb.append("<tr><th>").append(Html.escape(r.strategy().code())).append("</th>");
             cell(sb, Integer.toString(r.points().size()));
             cell(sb, Integer.toString(r.matched()));
             cell(sb, Integer.toString(r.noCandidate()));

@@ -1,6 +1,6 @@
 package io.github.stpiwc.report;
 
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.Trajectory;
@@ -19,7 +19,7 @@ import java.util.Objects;
  * @param results    the result of each variant, in layer order
  * @param evaluation the scores against the true route; {@code null} when there is no ground truth
  */
-public record ReportInput(String title, RoadNetwork network, Trajectory trip, Map<Variant, MatchResult> results,
+public record ReportInput(String title, RoadNetwork network, Trajectory trip, Map<Strategy, MatchResult> results,
                           Evaluation evaluation) {
 
     public ReportInput {

@@ -4,7 +4,7 @@ import com.fasterxml.jackson.core.JsonGenerator;
 import io.github.stpiwc.eval.GroundTruth;
 import io.github.stpiwc.eval.Score;
 import io.github.stpiwc.geo.LocalFrame;
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchStatus;
 import io.github.stpiwc.matching.MatchedPoint;
@@ -66,7 +66,7 @@ final class ReportJson {
         Map<Integer, String> labels = new LinkedHashMap<>();
         g.writeArrayFieldStart("variants");
         for (MatchResult r : in.results().values()) {
-            variant(g, r, clip, in.hasTruth() ? in.evaluation().scoresOf(r.variant().code()) : null, labels);
+            variant(g, r, clip, in.hasTruth() ? in.evaluation().scoresOf(r.strategy().code()) : null, labels);
         }
         g.writeEndArray();
         g.writeObjectFieldStart("segmentLabels");
@@ -149,7 +149,7 @@ final class ReportJson {
 
     private static void variant(JsonGenerator g, MatchResult r, NetworkClip clip, Map<Integer, Score> scores,
                                 Map<Integer, String> labels) throws IOException {
-        Variant v = r.variant();
+        Strategy v = r.strategy();
         g.writeStartObject();
         g.writeStringField("code", v.code());
         g.writeStringField("colour", LayerColours.of(v));

@@ -21,15 +21,15 @@ public record StpParameters(double minDistanceM, double minAxisM, double maxAxis
 
     public StpParameters {
         if (!(minDistanceM > 0) || !(minAxisM > 0)) {
-            throw new IllegalArgumentException("min distance and min axis must be > 0 m, got "
+            throw new IllegalArgumentException("minDistanceM and minAxisM must be > 0 m, got "
                     + minDistanceM + " and " + minAxisM);
         }
         if (!(maxAxisM >= minDistanceM) || !(maxAxisM >= minAxisM)) {
-            throw new IllegalArgumentException("max axis (" + maxAxisM
-                    + " m) must be at least the min distance and the min axis");
+            throw new IllegalArgumentException("maxAxisM (" + maxAxisM
+                    + " m) must be at least minDistanceM and minAxisM");
         }
         if (growIfEmpty < 0 || growIfEmpty > 30) {
-            throw new IllegalArgumentException("grow-if-empty must be in 0..30, got " + growIfEmpty);
+            throw new IllegalArgumentException("growIfEmpty must be in 0..30, got " + growIfEmpty);
         }
     }
 

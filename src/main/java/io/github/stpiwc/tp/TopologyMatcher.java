@@ -3,46 +3,50 @@ package io.github.stpiwc.tp;
 import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.geo.Planar;
 import io.github.stpiwc.iwc.LastHeading;
-import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.matching.MatchStatus;
 import io.github.stpiwc.matching.MatchedPoint;
-import io.github.stpiwc.network.RoadEdge;
+import io.github.stpiwc.matching.Matcher;
+import io.github.stpiwc.matching.MatcherState;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
-import io.github.stpiwc.network.RoadNode;
 import io.github.stpiwc.stp.StpParameters;
 import io.github.stpiwc.stp.StpWindow;
 import io.github.stpiwc.trajectory.GpsFix;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 
 /**
  * TP, the topology-aware strategy: a hidden Markov model over directed road candidates, decoded
  * with Viterbi. Where the thesis's variants judge each point alone, TP adds what the network knows:
  * <ul>
- *   <li>states: each segment within {@link TpParameters#radiusM()} of a fix, once per direction it
- *       may be driven in (oneways respected);</li>
- *   <li>per-point score: the IWC terms as log-likelihoods, −½(d/σ)² for the distance d and
- *       −κ·(1 − cos a) for the angle a between the heading and the direction of travel;</li>
- *   <li>transition: −|route − straight| / β, the driving distance between the two candidates
- *       against the straight distance of the fixes, a U-turn inside a segment charged
- *       {@link TpParameters#uTurnPenaltyM()}; the STP ellipse of the two fixes bounds what is
- *       reachable (route ≤ 2L + 2·radius, L its semi-major axis), beyond it a transition is
- *       impossible.</li>
+ *   <li>states ({@link CandidateSearch}): each segment within {@link TpParameters#radiusM()} of a
+ *       fix, once per direction it may be driven in;</li>
+ *   <li>emission and transition ({@link TpProbabilities}): the IWC terms d and a as
+ *       log-likelihoods, and the driving distance between two candidates against the straight
+ *       distance of their fixes, a U-turn inside a segment charged {@link TpParameters#uTurnPenaltyM()};
+ *       the STP ellipse of the two fixes bounds what is reachable;</li>
+ *   <li>decoding ({@link LagViterbi}): online (lag 0-2) a point is decided when {@code lag} more
+ *       points have arrived, from the best path at that moment; offline from the best path over the
+ *       whole trip;</li>
+ *   <li>stops ({@link StopFilter}): a fix that stays near the last one used shares its match.</li>
  * </ul>
- * Online (lag 0-2), a point is decided when {@code lag} more points have arrived, from the best
- * path at that moment; offline, every point is decided from the best path over the whole trip. A
- * time gap, or a point that no candidate of the previous one can reach, restarts the path (counted
+ * A time gap, or a point that no candidate of the previous one can reach, restarts the path (counted
  * by {@link #restarts()}); a fix with no candidate is reported unmatched and the path goes on
  * around it. Not thread-safe: one instance per trip.
  */
-public final class TopologyMatcher {
+public final class TopologyMatcher implements Matcher {
+
+    /** Paths more than this below the best are not extended [log-likelihood]. */
+    static final double PRUNE = 30;
 
     private final RoadNetwork network;
     private final TpParameters p;
     private final StpParameters stp;
     private final RoadRouter router;
+    private final CandidateSearch search;
+    private final TpProbabilities probabilities;
+    private final StopFilter stops;
     private final ArrayDeque<Layer> pending = new ArrayDeque<>();
     private Layer last;
     private GpsFix previousFix;
@@ -60,78 +64,56 @@ public final class TopologyMatcher {
         this.p = tp;
         this.stp = stp;
         this.router = new RoadRouter(network);
+        this.search = new CandidateSearch(network, tp, stp);
+        this.probabilities = new TpProbabilities(tp);
+        this.stops = new StopFilter(tp);
     }
 
-    /** Times the path was restarted by a gap in time or in the network (the first start not counted). */
+    @Override
+    public Strategy strategy() {
+        return Strategy.TP;
+    }
+
+    @Override
     public int restarts() {
         return restarts;
     }
 
-    /**
-     * A directed candidate: travel on {@code edge} in way order or against it, at fraction t from
-     * entry; {@code frame} and {@code headingRad} are those of the fix it was found for.
-     */
-    private record State(RoadEdge edge, boolean wayOrder, double t, double distanceM, double emission,
-                         LocalFrame frame, double headingRad) {
-        RoadNode entry() {
-            return wayOrder ? edge.first() : edge.second();
-        }
-
-        RoadNode exit() {
-            return wayOrder ? edge.second() : edge.first();
-        }
-    }
-
     /** A fix that brought no new observation: it takes the match of the fix it stayed near. */
-    private record Follower(GpsFix fix, int index, long nanos) {
+    record Follower(GpsFix fix, int index) {
     }
 
-    /** The states of one fix and the best path into each. */
-    private static final class Layer {
+    /** The states of one fix and their Viterbi column (null when the fix has no state). */
+    static final class Layer {
         final GpsFix fix;
         final int index;
-        final State[] states;
-        final double[] score;
-        final int[] back;
-        final Layer prev;
-        long nanos;
-        int decided = -1;
+        final DirectedCandidate[] states;
+        final LagViterbi.Column column;
         boolean released;
         /** Later fixes that stayed within the minimum move of this one: they share its match. */
         final List<Follower> followers = new ArrayList<>(0);
 
-        Layer(GpsFix fix, int index, State[] states, double[] score, int[] back, Layer prev) {
+        Layer(GpsFix fix, int index, DirectedCandidate[] states, LagViterbi.Column column) {
             this.fix = fix;
             this.index = index;
             this.states = states;
-            this.score = score;
-            this.back = back;
-            this.prev = prev;
+            this.column = column;
         }
 
-        int best() {
-            int b = 0;
-            for (int i = 1; i < score.length; i++) {
-                if (score[i] > score[b]) {
-                    b = i;
-                }
-            }
-            return b;
+        int decided() {
+            return column == null ? -1 : column.decided();
         }
     }
 
     /** Takes the next fix; returns the points decided by it, in trip order (none while they wait). */
+    @Override
     public List<MatchedPoint> update(GpsFix fix) {
-        long t0 = System.nanoTime();
         int index = received++;
         Layer leader = pending.isEmpty() ? last : pending.peekLast();
-        if (leader != null && leader.states.length > 0 && leader.fix.secondsTo(fix) <= p.maxGapS()
-                && LocalFrame.distanceM(leader.fix.latDeg(), leader.fix.lonDeg(), fix.latDeg(), fix.lonDeg())
-                < p.minMoveM()) {
-            // no new observation (Newson and Krumm: GPS error at a stop is not independent)
-            Follower f = new Follower(fix, index, System.nanoTime() - t0);
+        if (leader != null && leader.states.length > 0 && stops.follows(leader.fix, fix)) {
+            Follower f = new Follower(fix, index);
             if (leader.released) {
-                return List.of(pointOf(leader, nearer(f.fix, leader, null), f.fix, f.index, f.nanos));
+                return List.of(pointOf(leader, nearer(f.fix, leader, null), f.fix));
             }
             leader.followers.add(f);
             return List.of();
@@ -139,207 +121,117 @@ public final class TopologyMatcher {
         heading.update(previousFix, fix);
         double moved = previousFix == null ? 0 : LocalFrame.distanceM(previousFix.latDeg(), previousFix.lonDeg(),
                 fix.latDeg(), fix.lonDeg());
-        State[] states = candidates(fix, moved);
-        Layer layer;
-        if (states.length == 0) {
-            layer = new Layer(fix, index, states, new double[0], new int[0], null);
-        } else {
-            layer = step(fix, index, states);
-        }
+        DirectedCandidate[] states = search.around(fix, heading.rad(), moved);
+        Layer layer = states.length == 0 ? new Layer(fix, index, states, null) : step(fix, index, states);
         previousFix = fix;
         if (states.length > 0) {
             last = layer;
         }
         pending.addLast(layer);
         if (!p.offline() && states.length > 0) {
-            decideBack(layer, index - p.lag());
+            LagViterbi.decideBack(layer.column, index - p.lag());
         }
-        List<MatchedPoint> decided = release(index - (p.offline() ? Integer.MAX_VALUE / 2 : p.lag()));
-        layer.nanos = System.nanoTime() - t0;
-        return decided;
+        return release(index - (p.offline() ? Integer.MAX_VALUE / 2 : p.lag()));
     }
 
     /** Decides every point still waiting, from the best path over what has arrived. */
+    @Override
     public List<MatchedPoint> finish() {
         Layer tail = pending.peekLast();
         if (tail != null && !tail.followers.isEmpty()) {
             // the trip's last fix always counts as an observation: nothing follows to place it
             Follower f = tail.followers.remove(tail.followers.size() - 1);
-            State[] states = candidates(f.fix, LocalFrame.distanceM(tail.fix.latDeg(), tail.fix.lonDeg(),
-                    f.fix.latDeg(), f.fix.lonDeg()));
-            Layer end = states.length == 0 ? new Layer(f.fix, f.index, states, new double[0], new int[0], null)
-                    : step(f.fix, f.index, states);
-            end.nanos = f.nanos;
+            DirectedCandidate[] states = search.around(f.fix, heading.rad(), LocalFrame.distanceM(tail.fix.latDeg(),
+                    tail.fix.lonDeg(), f.fix.latDeg(), f.fix.lonDeg()));
+            Layer end = states.length == 0 ? new Layer(f.fix, f.index, states, null) : step(f.fix, f.index, states);
             if (end.states.length > 0) {
                 last = end;
             }
             pending.addLast(end);
         }
         if (last != null) {
-            decideBack(last, Integer.MAX_VALUE);
+            LagViterbi.decideBack(last.column, Integer.MAX_VALUE);
         }
         return release(Integer.MAX_VALUE);
     }
 
-    private Layer step(GpsFix fix, int index, State[] states) {
-        int n = states.length;
-        double[] score = new double[n];
-        int[] back = new int[n];
-        Layer prev = last;
-        boolean restart = prev == null;
-        if (!restart) {
-            double dt = prev.fix.secondsTo(fix);
-            restart = dt > p.maxGapS() || !transit(prev, fix, states, score, back);
+    /** The layer of a fix with states: a Viterbi step from the last layer, or a new path. */
+    private Layer step(GpsFix fix, int index, DirectedCandidate[] states) {
+        double[] emission = new double[states.length];
+        for (int i = 0; i < states.length; i++) {
+            emission[i] = states[i].emission();
         }
-        if (restart) {
+        Layer prev = last;
+        LagViterbi.Column column = null;
+        if (prev != null && !(prev.fix.secondsTo(fix) > p.maxGapS())) {
+            column = LagViterbi.extend(prev.column, index, emission, new Routes(prev, fix, states), PRUNE);
+        }
+        if (column == null) {
             if (prev != null) {
                 restarts++;
-                decideBack(prev, Integer.MAX_VALUE);
+                LagViterbi.decideBack(prev.column, Integer.MAX_VALUE);
             }
-            for (int i = 0; i < n; i++) {
-                score[i] = states[i].emission;
-                back[i] = -1;
-            }
-            prev = null;
+            column = LagViterbi.start(index, emission);
         }
-        return new Layer(fix, index, states, score, back, prev);
-    }
-
-    /** The Viterbi step from the previous layer; false when no state can be reached. */
-    private boolean transit(Layer prev, GpsFix fix, State[] states, double[] score, int[] back) {
-        double straight = LocalFrame.distanceM(prev.fix.latDeg(), prev.fix.lonDeg(), fix.latDeg(), fix.lonDeg());
-        double bound = reachableM(prev.fix, fix);
-        Arrays.fill(score, Double.NEGATIVE_INFINITY);
-        Arrays.fill(back, -1);
-        double bestPrev = Double.NEGATIVE_INFINITY;
-        for (double s : prev.score) {
-            bestPrev = Math.max(bestPrev, s);
-        }
-        for (int a = 0; a < prev.states.length; a++) {
-            if (prev.score[a] < bestPrev - PRUNE) {
-                continue;
-            }
-            State from = prev.states[a];
-            double toExit = (1 - from.t) * router.lengthM(from.edge);
-            boolean searched = false;
-            for (int b = 0; b < states.length; b++) {
-                State to = states[b];
-                double route;
-                if (to.edge == from.edge) {
-                    route = to.wayOrder == from.wayOrder
-                            ? Math.abs(to.t - from.t) * router.lengthM(to.edge)
-                            : Math.abs(position(to) - position(from)) * router.lengthM(to.edge) + p.uTurnPenaltyM();
-                } else {
-                    if (!searched) {
-                        router.searchFrom(from.exit().index(), Math.max(0, bound - toExit));
-                        searched = true;
-                    }
-                    route = toExit + router.distanceM(to.entry().index()) + to.t * router.lengthM(to.edge);
-                }
-                if (route > bound) {
-                    continue;
-                }
-                double s = prev.score[a] - Math.abs(route - straight) / p.betaM() + to.emission;
-                if (s > score[b]) {
-                    score[b] = s;
-                    back[b] = a;
-                }
-            }
-        }
-        double best = Double.NEGATIVE_INFINITY;
-        for (double s : score) {
-            best = Math.max(best, s);
-        }
-        if (best == Double.NEGATIVE_INFINITY) {
-            return false;
-        }
-        for (int b = 0; b < score.length; b++) {
-            score[b] -= best; // keep the best path at 0 so that scores never drift
-        }
-        return true;
-    }
-
-    /** Paths more than this below the best are not extended [log-likelihood]. */
-    private static final double PRUNE = 30;
-
-    /** Way-order position of a state on its segment, from 0 at the first node to 1 at the second. */
-    private static double position(State s) {
-        return s.wayOrder ? s.t : 1 - s.t;
+        return new Layer(fix, index, states, column);
     }
 
     /**
-     * The farthest driving distance between candidates of two fixes: the STP ellipse bounds the
-     * vehicle's own path by its major axis 2L, and each candidate lies up to the radius off its fix.
+     * The transition terms from the states of the previous layer to those of a fix: the driving
+     * distance (one bounded search per previous state, shared by all its targets) against the
+     * straight distance; beyond the STP bound a transition is impossible.
      */
+    private final class Routes implements LagViterbi.Transitions {
+        private final DirectedCandidate[] from;
+        private final DirectedCandidate[] to;
+        private final double straight;
+        private final double bound;
+        private int current = -1;
+        private boolean searched;
+        private double toExit;
+
+        Routes(Layer prev, GpsFix fix, DirectedCandidate[] to) {
+            this.from = prev.states;
+            this.to = to;
+            this.straight = LocalFrame.distanceM(prev.fix.latDeg(), prev.fix.lonDeg(), fix.latDeg(), fix.lonDeg());
+            this.bound = reachableM(prev.fix, fix);
+        }
+
+        @Override
+        public double logLikelihood(int a, int b) {
+            DirectedCandidate f = from[a];
+            if (a != current) {
+                current = a;
+                searched = false;
+                toExit = (1 - f.t()) * router.lengthM(f.edge());
+            }
+            DirectedCandidate t = to[b];
+            double route;
+            if (t.edge() == f.edge()) {
+                route = t.wayOrder() == f.wayOrder()
+                        ? Math.abs(t.t() - f.t()) * router.lengthM(t.edge())
+                        : Math.abs(t.position() - f.position()) * router.lengthM(t.edge()) + p.uTurnPenaltyM();
+            } else {
+                if (!searched) {
+                    router.searchFrom(f.exit().index(), Math.max(0, bound - toExit));
+                    searched = true;
+                }
+                route = toExit + router.distanceM(t.entry().index()) + t.t() * router.lengthM(t.edge());
+            }
+            if (route > bound) {
+                return Double.NEGATIVE_INFINITY;
+            }
+            return probabilities.transitionTerm(route, straight);
+        }
+    }
+
+    /** {@link TpProbabilities#reachableM} of two fixes, with L of their STP window. */
     private double reachableM(GpsFix a, GpsFix b) {
         double dt = a.secondsTo(b);
         if (!(dt > 0)) {
-            return 2 * stp.minDistanceM() + 2 * p.radiusM();
+            return probabilities.reachableM(stp.minDistanceM());
         }
-        return 2 * StpWindow.between(a, b, stp).semiMajorM() + 2 * p.radiusM();
-    }
-
-    private State[] candidates(GpsFix fix, double movedM) {
-        LocalFrame f = LocalFrame.at(fix.latDeg(), fix.lonDeg());
-        double r = p.radiusM();
-        double dLat = r / LocalFrame.METRES_PER_DEG_LAT;
-        double dLon = r / f.metresPerDegLon();
-        List<State> out = new ArrayList<>();
-        double headingRad = heading.rad();
-        double kappa = Double.isNaN(headingRad) ? 0 : p.headingWeight() * Math.min(1, movedM / HEADING_FULL_WEIGHT_M);
-        double hx = Math.cos(headingRad);
-        double hy = Math.sin(headingRad);
-        network.visitSegments(fix.lonDeg() - dLon, fix.latDeg() - dLat, fix.lonDeg() + dLon, fix.latDeg() + dLat,
-                stp.index(), e -> {
-                    double ax = f.x(e.first().lonDeg());
-                    double ay = f.y(e.first().latDeg());
-                    double bx = f.x(e.second().lonDeg());
-                    double by = f.y(e.second().latDeg());
-                    double d = Planar.pointSegmentDistance(0, 0, ax, ay, bx, by);
-                    if (d > r) {
-                        return;
-                    }
-                    double vx = bx - ax;
-                    double vy = by - ay;
-                    double len2 = vx * vx + vy * vy;
-                    double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, -(ax * vx + ay * vy) / len2));
-                    double distanceTerm = -0.5 * (d / p.sigmaM()) * (d / p.sigmaM());
-                    // cos of the angle a to the heading in way order, as the dot product of the unit
-                    // heading with the segment: against way order it is the opposite
-                    double cosInWayOrder = len2 == 0 ? Math.cos(Planar.angleToRoad(headingRad, 0, true))
-                            : (hx * vx + hy * vy) / Math.sqrt(len2);
-                    for (int dir = 0; dir < 2; dir++) {
-                        boolean wayOrder = dir == 0;
-                        if (!RoadRouter.canDrive(e, wayOrder)) {
-                            continue;
-                        }
-                        double cos = wayOrder ? cosInWayOrder : -cosInWayOrder;
-                        double headingTerm = Double.isNaN(headingRad) ? 0 : -kappa * (1 - cos);
-                        out.add(new State(e, wayOrder, wayOrder ? t : 1 - t, d, distanceTerm + headingTerm, f,
-                                headingRad));
-                    }
-                });
-        return out.toArray(new State[0]);
-    }
-
-    /** A fix that moved less than this from the previous one gives its heading proportionally less weight [m]. */
-    private static final double HEADING_FULL_WEIGHT_M = 5;
-
-    /** Fixes every undecided layer of the chain ending at {@code from} whose index is at most {@code upTo}. */
-    private static void decideBack(Layer from, int upTo) {
-        int state = from.best();
-        for (Layer l = from; l != null; l = l.prev) {
-            if (l.index <= upTo) {
-                if (l.decided >= 0) {
-                    break;
-                }
-                l.decided = state;
-            }
-            state = l.back[state];
-            if (state < 0) {
-                break;
-            }
-        }
+        return probabilities.reachableM(StpWindow.between(a, b, stp).semiMajorM());
     }
 
     /** Emits, in order, the waiting points that are decided (or have no candidate) up to {@code upTo}. */
@@ -347,23 +239,23 @@ public final class TopologyMatcher {
         List<MatchedPoint> out = new ArrayList<>(2);
         while (!pending.isEmpty()) {
             Layer l = pending.peekFirst();
-            if (l.states.length > 0 && l.decided < 0) {
+            if (l.states.length > 0 && l.decided() < 0) {
                 if (l.index > upTo) {
                     break;
                 }
                 // not reached by any later path (its chain was cut): take its own best
-                l.decided = l.best();
+                LagViterbi.decide(l.column, l.column.best());
             }
             if (l.states.length == 0 && l.index > upTo) {
                 break;
             }
             pending.pollFirst();
             l.released = true;
-            out.add(pointOf(l, l.fix, l.index, l.nanos));
+            out.add(pointOf(l, l.fix));
             if (!l.followers.isEmpty()) {
-                State next = nextState();
+                DirectedCandidate next = nextState();
                 for (Follower f : l.followers) {
-                    out.add(pointOf(l, nearer(f.fix, l, next), f.fix, f.index, f.nanos));
+                    out.add(pointOf(l, nearer(f.fix, l, next), f.fix));
                 }
                 l.followers.clear();
             }
@@ -372,46 +264,36 @@ public final class TopologyMatcher {
     }
 
     /** The state of the next waiting fix with candidates: decided, or the best so far; null if none. */
-    private State nextState() {
+    private DirectedCandidate nextState() {
         for (Layer n : pending) {
             if (n.states.length > 0) {
-                return n.states[n.decided >= 0 ? n.decided : n.best()];
+                return n.states[n.decided() >= 0 ? n.decided() : n.column.best()];
             }
         }
         return null;
     }
 
-    /**
-     * The state a follower takes: its leader's, or the next fix's when the follower lies nearer to
-     * that segment (it stayed near its leader but may have crossed a node on the way on).
-     */
-    private static State nearer(GpsFix fix, Layer leader, State next) {
-        State own = leader.states[leader.decided];
-        if (next == null || next.edge == own.edge) {
-            return own;
-        }
-        LocalFrame f = LocalFrame.at(fix.latDeg(), fix.lonDeg());
-        double dOwn = RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), own.edge);
-        double dNext = RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), next.edge);
-        return dNext < dOwn ? next : own;
+    /** The state a follower takes: its leader's, or the next fix's when it lies nearer to that segment. */
+    private static DirectedCandidate nearer(GpsFix fix, Layer leader, DirectedCandidate next) {
+        DirectedCandidate own = leader.states[leader.decided()];
+        return next != null && StopFilter.takesNext(fix, own.edge(), next.edge()) ? next : own;
     }
 
     /** The match of a layer's own fix. */
-    private MatchedPoint pointOf(Layer l, GpsFix fix, int index, long nanos) {
+    private static MatchedPoint pointOf(Layer l, GpsFix fix) {
         if (l.states.length == 0) {
-            return new MatchedPoint(fix, index - 2, Variant.TP, MatchStatus.NO_CANDIDATE, 0, null, null, null,
-                    Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, nanos);
+            return MatchedPoint.unmatched(fix, MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.NO_CANDIDATE);
         }
-        return pointOf(l, l.states[l.decided], fix, index, nanos);
+        return pointOf(l, l.states[l.decided()], fix);
     }
 
     /** The match of a fix to a state of layer l (its own, or one a follower takes). */
-    private static MatchedPoint pointOf(Layer l, State s, GpsFix fix, int index, long nanos) {
-        int j = index - 2;
-        double d = fix == l.fix ? s.distanceM : RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()),
-                fix.latDeg(), fix.lonDeg(), s.edge);
-        return new MatchedPoint(fix, j, Variant.TP, MatchStatus.MATCHED, l.states.length, s.edge, s.entry(), s.exit(),
-                l.decided >= 0 ? l.score[l.decided] : Double.NaN, d, angleOf(s), Double.NaN, Double.NaN, nanos);
+    private static MatchedPoint pointOf(Layer l, DirectedCandidate s, GpsFix fix) {
+        double d = fix == l.fix ? s.distanceM() : RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()),
+                fix.latDeg(), fix.lonDeg(), s.edge());
+        return new MatchedPoint(fix, MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.MATCHED, l.states.length,
+                s.edge(), s.entry(), s.exit(), l.decided() >= 0 ? l.column.score(l.decided()) : Double.NaN, d,
+                angleOf(s), Double.NaN, Double.NaN, 0);
     }
 
     /**
@@ -419,13 +301,64 @@ public final class TopologyMatcher {
      * way order's: against it, π less. NaN when the heading is undefined. Only a chosen state's is
      * ever needed, so it is worked out here rather than for every candidate.
      */
-    private static double angleOf(State s) {
-        if (Double.isNaN(s.headingRad)) {
+    private static double angleOf(DirectedCandidate s) {
+        if (Double.isNaN(s.headingRad())) {
             return Double.NaN;
         }
-        double vx = s.frame.x(s.edge.second().lonDeg()) - s.frame.x(s.edge.first().lonDeg());
-        double vy = s.frame.y(s.edge.second().latDeg()) - s.frame.y(s.edge.first().latDeg());
-        double inWayOrder = Planar.angleToRoad(s.headingRad, Math.atan2(vy, vx), true);
-        return s.wayOrder ? inWayOrder : Math.PI - inWayOrder;
+        LocalFrame f = s.frame();
+        double vx = f.x(s.edge().second().lonDeg()) - f.x(s.edge().first().lonDeg());
+        double vy = f.y(s.edge().second().latDeg()) - f.y(s.edge().first().latDeg());
+        double inWayOrder = Planar.angleToRoad(s.headingRad(), Math.atan2(vy, vx), true);
+        return s.wayOrder() ? inWayOrder : Math.PI - inWayOrder;
+    }
+
+    @Override
+    public MatcherState snapshot() {
+        return TpState.of(this);
+    }
+
+    @Override
+    public void restore(MatcherState state) {
+        if (!(state instanceof TpState s)) {
+            throw new IllegalArgumentException("not a snapshot of " + Strategy.TP + ": " + state.strategy());
+        }
+        s.restoreInto(this);
+    }
+
+    // the bookkeeping TpState reads and restores
+
+    ArrayDeque<Layer> pending() {
+        return pending;
+    }
+
+    Layer last() {
+        return last;
+    }
+
+    GpsFix previousFix() {
+        return previousFix;
+    }
+
+    double headingRad() {
+        return heading.rad();
+    }
+
+    int received() {
+        return received;
+    }
+
+    RoadNetwork network() {
+        return network;
+    }
+
+    void restoreFrom(List<Layer> waiting, Layer lastLayer, GpsFix previous, double headingRad, int receivedFixes,
+                     int restartCount) {
+        pending.clear();
+        pending.addAll(waiting);
+        last = lastLayer;
+        previousFix = previous;
+        heading.restore(headingRad);
+        received = receivedFixes;
+        restarts = restartCount;
     }
 }

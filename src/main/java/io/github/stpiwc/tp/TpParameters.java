@@ -27,13 +27,14 @@ public record TpParameters(int lag, double radiusM, double sigmaM, double headin
 
     public TpParameters {
         if (lag < 0 || (lag > MAX_ONLINE_LAG && lag != FULL_LAG)) {
-            throw new IllegalArgumentException("--tp-lag must be 0, 1, 2 or full, got " + lag);
+            throw new IllegalArgumentException("lag must be 0, 1, 2 or FULL_LAG (offline), got " + lag);
         }
         if (!(radiusM > 0) || !(sigmaM > 0) || !(betaM > 0)) {
-            throw new IllegalArgumentException("TP radius, sigma and beta must be > 0");
+            throw new IllegalArgumentException("radiusM, sigmaM and betaM must be > 0, got " + radiusM + ", " + sigmaM + " and " + betaM);
         }
         if (!(headingWeight >= 0) || !(uTurnPenaltyM >= 0) || !(maxGapS > 0) || !(minMoveM >= 0)) {
-            throw new IllegalArgumentException("TP heading weight and U-turn penalty must be >= 0, max gap > 0");
+            throw new IllegalArgumentException("headingWeight, uTurnPenaltyM and minMoveM must be >= 0 and maxGapS > 0, got "
+                    + headingWeight + ", " + uTurnPenaltyM + ", " + minMoveM + " and " + maxGapS);
         }
     }
 

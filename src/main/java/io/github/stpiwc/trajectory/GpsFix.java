@@ -1,5 +1,6 @@
 package io.github.stpiwc.trajectory;
 
+import java.io.Serializable;
 import java.time.Instant;
 
 /**
@@ -13,7 +14,8 @@ import java.time.Instant;
  * @param speedMps reported speed [m/s]; {@code NaN} when unknown
  * @param line     line of the source file the fix was read from (0 when not read from a file)
  */
-public record GpsFix(int index, Instant time, double latDeg, double lonDeg, double speedMps, long line) {
+public record GpsFix(int index, Instant time, double latDeg, double lonDeg, double speedMps, long line)
+        implements Serializable {
 
     public GpsFix {
         if (!(latDeg >= -90 && latDeg <= 90) || !(lonDeg >= -180 && lonDeg <= 180)) {

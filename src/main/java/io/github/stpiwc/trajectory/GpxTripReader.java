@@ -129,7 +129,8 @@ final class GpxTripReader {
                         if (problem != null) {
                             if (!options.skipBadRows()) {
                                 throw new SAXParseException(problem, locator,
-                                        new InputException(file, line, column, problem + " (or use --skip-bad-rows)"));
+                                        new InputException(file, line, column, problem,
+                                                InputException.Remedy.SKIP_BAD_ROWS));
                             }
                             skipped[0]++;
                         } else {

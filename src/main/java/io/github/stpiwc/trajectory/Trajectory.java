@@ -9,7 +9,7 @@ import org.locationtech.jts.geom.Envelope;
  *
  * @param source      the file it was read from
  * @param fixes       the fixes in file order
- * @param skippedRows rows skipped as unreadable (only with {@code --skip-bad-rows}; else 0)
+ * @param skippedRows rows skipped as unreadable (only with {@link TripOptions#skipBadRows()}; else 0)
  */
 public record Trajectory(Path source, List<GpsFix> fixes, int skippedRows) {
 

@@ -120,7 +120,7 @@ public final class TripReader {
                     fixes.add(fixOf(r, fixes.size(), line, latCol, lonCol, timeCol, speedCol));
                 } catch (IllegalArgumentException e) {
                     if (!options.skipBadRows()) {
-                        throw new InputException(file, line, 0, e.getMessage() + " (or use --skip-bad-rows)");
+                        throw new InputException(file, line, 0, e.getMessage(), InputException.Remedy.SKIP_BAD_ROWS);
                     }
                     skipped++;
                 }

@@ -38,7 +38,9 @@ class MatchSampleTest {
         int exit = Main.run(new String[] {"match", "--variant", "XY", "--no-gpx"}, new PrintWriter(new StringWriter()),
                 new PrintWriter(e));
         assertEquals(ExitCodes.USAGE, exit);
-        assertTrue(e.toString().contains("choose one of S0, GV, AV, iwc, TP, all"), e.toString());
-        assertEquals(1, e.toString().lines().count());
+        String first = e.toString().lines().findFirst().orElse("");
+        assertTrue(first.contains("--variant: unknown strategy 'XY': choose one of S0, GV, AV, iwc, TP, nearest, all"),
+                e.toString());
+        assertTrue(e.toString().lines().skip(1).allMatch(l -> l.contains("--help")), e.toString());
     }
 }

@@ -3,7 +3,7 @@ package io.github.stpiwc.eval;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import io.github.stpiwc.cli.Main;
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
@@ -14,7 +14,6 @@ import io.github.stpiwc.trajectory.TripReader;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Path;
-import java.util.EnumSet;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -34,7 +33,7 @@ class MatchesTableContractTest {
         GroundTruth truth = GroundTruth.read(dir.resolve("ground_truth_route.csv"));
         Map<String, VariantScore> fromTable = MatchesTableScorer.score(out.resolve("matches.csv"), network, trip, truth);
         TrackReport direct = new Evaluator(MatchOptions.defaults()).evaluate("72", network, trip, truth,
-                EnumSet.allOf(Variant.class), false);
+                Strategy.all());
         assertEquals(direct.scores().keySet(), fromTable.keySet());
         for (String v : direct.scores().keySet()) {
             VariantScore a = direct.scores().get(v);

@@ -3,7 +3,7 @@ package io.github.stpiwc.eval;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
@@ -43,7 +43,7 @@ class RecordedTripsRegressionTest {
         GroundTruth truth = GroundTruth.read(dir.resolve("ground_truth_route.csv"));
         MatchOptions online = MatchOptions.defaults();
         Map<String, VariantScore> s = new Evaluator(online).evaluate(track, network, trip, truth,
-                EnumSet.allOf(Variant.class), true).scores();
+                EnumSet.allOf(Strategy.class)).scores();
         assertEquals(judged, s.get("iwc").judged());
         assertEquals(judged, s.get("TP").judged(), "every matcher is judged on the same points");
         assertAtLeast(s0, s.get("S0"), "S0");
@@ -53,7 +53,7 @@ class RecordedTripsRegressionTest {
         assertAtLeast(tpOnline, s.get("TP"), "TP online");
         assertTrue(s.get("TP").goodnessPct() >= s.get("nearest").goodnessPct(), "TP never below nearest-road");
         MatchOptions offline = online.withTp(online.tp().withLag(TpParameters.FULL_LAG));
-        VariantScore tp = new Evaluator(offline).evaluate(track, network, trip, truth, EnumSet.of(Variant.TP), false)
+        VariantScore tp = new Evaluator(offline).evaluate(track, network, trip, truth, EnumSet.of(Strategy.TP))
                 .scores().get("TP");
         assertAtLeast(tpOffline, tp, "TP offline");
     }

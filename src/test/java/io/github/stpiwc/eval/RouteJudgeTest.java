@@ -4,7 +4,7 @@ import static io.github.stpiwc.Plane.fix;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import io.github.stpiwc.Plane;
-import io.github.stpiwc.matching.NearestRoadMatcher;
+import io.github.stpiwc.matching.SegmentChoice;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
@@ -93,6 +93,10 @@ class RouteJudgeTest {
         assertEquals(Score.POSITION, scoreAt(1050, 2, way(15)));
     }
 
+    /** A matcher's choice for one point, as the evaluator reads it. */
+    private record Chosen(GpsFix fix, RoadEdge segment, long nanos) implements SegmentChoice {
+    }
+
     @Test
     void evaluatorCountsJudgedUnjudgedAndUnmatched() {
         GpsFix[] fixes = {fix(2, 2, 40, 3, 10), fix(3, 3, 40, 8, 10), fix(4, 4, 550, 290, 10), fix(5, 5, 48, 2, 10)};
@@ -101,9 +105,9 @@ class RouteJudgeTest {
             nearest[f.index()] = judge.nearestTrueSegment(f);
         }
         RoadEdge[] chosen = {way(10), way(20), null, null};
-        List<NearestRoadMatcher.Snap> choices = new java.util.ArrayList<>();
+        List<SegmentChoice> choices = new java.util.ArrayList<>();
         for (int i = 0; i < fixes.length; i++) {
-            choices.add(new NearestRoadMatcher.Snap(fixes[i], chosen[i], 0));
+            choices.add(new Chosen(fixes[i], chosen[i], 0));
         }
         VariantScore s = Evaluator.score("t", "x", judge, nearest, choices, new java.util.ArrayList<>());
         assertEquals(3, s.judged());

@@ -18,7 +18,7 @@ class CandidateScorerContractTest {
     }
 
     @ParameterizedTest
-    @EnumSource(value = Variant.class, mode = EnumSource.Mode.EXCLUDE, names = "TP")
+    @EnumSource(Variant.class)
     void picksTheNearAlignedRoadOverAFarPerpendicularOne(Variant v) {
         RoadNetwork n = new Plane().node(1, -100, 0).node(2, 100, 0).node(3, 20, -100).node(4, 20, 100)
                 .way(1, Oneway.NO, 3, 4).way(2, Oneway.NO, 1, 2).network();
@@ -27,7 +27,7 @@ class CandidateScorerContractTest {
     }
 
     @ParameterizedTest
-    @EnumSource(value = Variant.class, mode = EnumSource.Mode.EXCLUDE, names = "TP")
+    @EnumSource(Variant.class)
     void tieGoesToTheLowerWayId(Variant v) {
         // two parallel ways over the same two nodes: every parameter is equal
         RoadNetwork n = new Plane().node(1, -100, 0).node(2, 100, 0)
@@ -37,7 +37,7 @@ class CandidateScorerContractTest {
     }
 
     @ParameterizedTest
-    @EnumSource(value = Variant.class, mode = EnumSource.Mode.EXCLUDE, names = "TP")
+    @EnumSource(Variant.class)
     void tieGoesToTheLowerSegmentIndexWithinAWay(Variant v) {
         // a way that runs east and comes back west along the same line: segments 0 and 1 coincide
         RoadNetwork n = new Plane().node(1, -100, 0).node(2, 100, 0).node(3, -100, 0.0)

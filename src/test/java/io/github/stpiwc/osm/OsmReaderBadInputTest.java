@@ -53,7 +53,8 @@ class OsmReaderBadInputTest {
         InputException e = refused("no_car_road.osm", RoadProfile.CAR);
         assertTrue(e.problem().contains("no road segment for profile 'car': 3 ways seen, 0 kept by the profile"),
                 e.getMessage());
-        assertTrue(e.problem().contains("--profile all"), e.getMessage());
+        assertEquals(InputException.Remedy.PROFILE_ALL, e.remedy(), e.getMessage());
+        assertTrue(e.getMessage().contains("road profile ALL"), e.getMessage());
         RoadNetwork all = new OsmReader(RoadProfile.ALL).read(Fixtures.osm("no_car_road.osm"));
         assertEquals(2, all.edges().size());
     }

@@ -3,10 +3,10 @@ package io.github.stpiwc.report;
 import io.github.stpiwc.eval.Evaluator;
 import io.github.stpiwc.eval.GroundTruth;
 import io.github.stpiwc.eval.TrackReport;
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchResult;
-import io.github.stpiwc.matching.TripMatcher;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
@@ -27,7 +27,7 @@ final class RecordedTrip {
     final RoadNetwork network;
     final Trajectory trip;
     final GroundTruth truth;
-    final Map<Variant, MatchResult> results;
+    final Map<Strategy, MatchResult> results;
     final TrackReport evaluation;
 
     private RecordedTrip(Path folder) {
@@ -36,8 +36,10 @@ final class RecordedTrip {
         trip = new TripReader(TripOptions.defaults()).read(folder.resolve("track.csv"));
         truth = GroundTruth.read(folder.resolve("ground_truth_route.csv"));
         MatchOptions options = MatchOptions.defaults();
-        results = new TripMatcher(network, options).match(trip, EnumSet.allOf(Variant.class));
-        evaluation = new Evaluator(options).evaluate(name, network, trip, truth, results, true);
+        Map<Strategy, MatchResult> scored = MapMatching.match(network, trip, EnumSet.allOf(Strategy.class), options);
+        evaluation = new Evaluator(options).evaluate(name, network, trip, truth, scored);
+        scored.remove(Strategy.NEAREST);
+        results = scored;
     }
 
     private static RecordedTrip track51;

@@ -9,7 +9,7 @@ import io.github.stpiwc.eval.GroundTruth;
 import io.github.stpiwc.eval.Score;
 import io.github.stpiwc.eval.VariantScore;
 import io.github.stpiwc.geo.LocalFrame;
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.network.RoadNode;
@@ -90,14 +90,14 @@ class ReportOfRecordedTripTest {
         int i = 0;
         for (MatchResult r : t.results.values()) {
             JsonNode v = variants.get(i++);
-            assertEquals(r.variant().code(), v.get("code").asText());
-            assertEquals(r.variant().lowerWins(), v.get("lowerWins").asBoolean());
+            assertEquals(r.strategy().code(), v.get("code").asText());
+            assertEquals(r.strategy().lowerWins(), v.get("lowerWins").asBoolean());
             assertEquals(r.matched(), v.get("summary").get("matched").asInt());
             // the thesis variants match points 2 .. n-1, TP every point
-            assertEquals(r.variant().isThesisVariant() ? 982 : 984, r.points().size());
+            assertEquals(r.strategy() == Strategy.TP ? 984 : 982, r.points().size());
             for (String column : new String[] {"point", "status", "candidates", "segment", "distanceM", "aRad", "bRad",
                 "distanceWeight", "weight", "score"}) {
-                assertEquals(r.points().size(), v.get(column).size(), r.variant() + " " + column);
+                assertEquals(r.points().size(), v.get(column).size(), r.strategy() + " " + column);
             }
             for (int k = 0; k < r.points().size(); k++) {
                 MatchedPoint p = r.points().get(k);
@@ -196,9 +196,9 @@ class ReportOfRecordedTripTest {
 
     @Test
     void onlyTheVariantsAskedAreLayers() {
-        Map<Variant, MatchResult> two = new LinkedHashMap<>();
-        two.put(Variant.AV, t.results.get(Variant.AV));
-        two.put(Variant.IWC, t.results.get(Variant.IWC));
+        Map<Strategy, MatchResult> two = new LinkedHashMap<>();
+        two.put(Strategy.AV, t.results.get(Strategy.AV));
+        two.put(Strategy.IWC, t.results.get(Strategy.IWC));
         ReportPage page = ReportPage.render(new ReportInput(t.name, t.network, t.trip, two, null));
         assertEquals(List.of("network", "points", "variant:AV", "variant:iwc"), page.layers());
         assertEquals(2, page.data.get("variants").size());

@@ -6,11 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import io.github.stpiwc.iwc.Variant;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
-import io.github.stpiwc.matching.TripMatcher;
+import io.github.stpiwc.matching.MatchLoop;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
@@ -46,7 +45,7 @@ class OsrmScenariosTest {
         Trajectory trip = new TripReader(TripOptions.defaults()).read(dir.resolve(traceFile));
         MatchOptions o = MatchOptions.defaults();
         o = o.withTp(o.tp().withLag(lag.equals("full") ? TpParameters.FULL_LAG : Integer.parseInt(lag)));
-        return new TripMatcher(n, o).match(trip, List.of(Variant.TP)).get(Variant.TP);
+        return MatchLoop.run(new TopologyMatcher(n, o.tp(), o.stp()), trip);
     }
 
     /**

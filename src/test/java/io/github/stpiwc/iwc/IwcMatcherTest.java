@@ -1,20 +1,23 @@
-package io.github.stpiwc.matching;
+package io.github.stpiwc.iwc;
 
-import io.github.stpiwc.api.MatchOptions;
 import static io.github.stpiwc.Plane.fix;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.stpiwc.Plane;
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.MatchStatus;
+import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.stp.StpParameters;
+import io.github.stpiwc.trajectory.GpsFix;
+import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
-/** The loop of thesis Algorithm 1 as a state and a step. */
-class OnlineMatcherTest {
+/** The loop of thesis Algorithm 1 as a state and a step, for each of the four variants. */
+class IwcMatcherTest {
 
     /** A cross: an east-west road and a north-south road meeting at the origin. */
     private static RoadNetwork cross() {
@@ -22,18 +25,42 @@ class OnlineMatcherTest {
                 .way(1, Oneway.NO, 1, 2).way(2, Oneway.NO, 3, 4).network();
     }
 
-    private static OnlineMatcher matcher(RoadNetwork n) {
-        return new OnlineMatcher(n, MatchOptions.defaults(), Variant.thesisVariants());
+    private static IwcMatcher matcher(RoadNetwork n, Variant v) {
+        return new IwcMatcher(n, StpParameters.defaults(), CandidateScorer.of(v, IwcParameters.defaults()));
+    }
+
+    /** The four variants side by side, each fed the same fixes: one result per variant and step. */
+    private static final class AllVariants {
+        private final List<IwcMatcher> matchers = new ArrayList<>();
+
+        AllVariants(RoadNetwork n) {
+            for (Variant v : Variant.values()) {
+                matchers.add(matcher(n, v));
+            }
+        }
+
+        List<MatchedPoint> update(GpsFix fix) {
+            List<MatchedPoint> out = new ArrayList<>();
+            for (IwcMatcher m : matchers) {
+                out.addAll(m.update(fix));
+            }
+            return out;
+        }
+    }
+
+    private static AllVariants matcher(RoadNetwork n) {
+        return new AllVariants(n);
     }
 
     @Test
     void firstTwoFixesGetNoMatchAndTheThirdOnePerVariant() {
-        OnlineMatcher m = matcher(cross());
+        AllVariants m = matcher(cross());
         assertTrue(m.update(fix(0, 0, -100, 1, 10)).isEmpty());
         assertTrue(m.update(fix(1, 1, -90, 1, 10)).isEmpty());
         List<MatchedPoint> third = m.update(fix(2, 2, -80, 1, 10));
         assertEquals(4, third.size());
         for (MatchedPoint p : third) {
+            assertTrue(p.hasWindowCounter());
             assertEquals(0, p.windowCounter());
             assertEquals(1, p.segment().wayId());
         }
@@ -41,7 +68,7 @@ class OnlineMatcherTest {
 
     @Test
     void singleCandidateIsTheMatchWithWeightOne() {
-        OnlineMatcher m = matcher(cross());
+        AllVariants m = matcher(cross());
         m.update(fix(0, 0, -100, 1, 10));
         m.update(fix(1, 1, -90, 1, 10));
         for (MatchedPoint p : m.update(fix(2, 2, -80, 1, 10))) {
@@ -53,7 +80,7 @@ class OnlineMatcherTest {
 
     @Test
     void pairNotInTimeOrderIsSkippedAndTheRunGoesOn() {
-        OnlineMatcher m = matcher(cross());
+        AllVariants m = matcher(cross());
         m.update(fix(0, 5, -100, 1, 10));
         m.update(fix(1, 5, -90, 1, 10)); // same instant as the previous fix
         assertEquals(MatchStatus.TIME_NOT_INCREASING, m.update(fix(2, 6, -80, 1, 10)).get(0).status());
@@ -62,7 +89,7 @@ class OnlineMatcherTest {
 
     @Test
     void pointFarFromEveryRoadIsUnmatchedAndTheRunGoesOn() {
-        OnlineMatcher m = matcher(cross());
+        AllVariants m = matcher(cross());
         m.update(fix(0, 0, 5000, 5000, 1));
         m.update(fix(1, 1, 5001, 5000, 1));
         assertEquals(MatchStatus.NO_CANDIDATE, m.update(fix(2, 2, 5002, 5000, 1)).get(0).status());
@@ -71,7 +98,7 @@ class OnlineMatcherTest {
     @Test
     void headingFallsBackToTheLastPairThatMoved() {
         // driving north, then standing still: the heading stays north, so the north-south road wins
-        OnlineMatcher m = new OnlineMatcher(cross(), MatchOptions.defaults(), List.of(Variant.S0));
+        IwcMatcher m = matcher(cross(), Variant.S0);
         m.update(fix(0, 0, 3, -30, 10));
         m.update(fix(1, 1, 3, -20, 10));
         m.update(fix(2, 2, 3, -10, 10));
@@ -83,7 +110,7 @@ class OnlineMatcherTest {
 
     @Test
     void headingIsUndefinedForAParkedCarFromTheStart() {
-        OnlineMatcher m = matcher(cross());
+        AllVariants m = matcher(cross());
         m.update(fix(0, 0, 1, 1, 0));
         m.update(fix(1, 1, 1, 1, 0));
         for (MatchedPoint p : m.update(fix(2, 2, 1, 1, 0))) {

@@ -1,9 +1,11 @@
-package io.github.stpiwc.matching;
+package io.github.stpiwc.api;
 
-import io.github.stpiwc.api.MatchOptions;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
-import io.github.stpiwc.iwc.Variant;
+import io.github.stpiwc.matching.MatchResult;
+import io.github.stpiwc.matching.MatchStatus;
+import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
@@ -12,7 +14,6 @@ import io.github.stpiwc.trajectory.TripOptions;
 import io.github.stpiwc.trajectory.TripReader;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.EnumSet;
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
@@ -29,20 +30,19 @@ class StreetSequenceOfGraphHopperTrackTest {
     void noviSadTrackFollowsTheThreeStreetsGraphHopperExpects() {
         RoadNetwork network = new OsmReader(RoadProfile.CAR).read(DIR.resolve("issue-70.osm"));
         Trajectory trip = new TripReader(TripOptions.defaults()).read(DIR.resolve("issue-70.gpx"));
-        Map<Variant, MatchResult> results = new TripMatcher(network, MatchOptions.defaults())
-                .match(trip, EnumSet.allOf(Variant.class));
-        assertEquals(EnumSet.allOf(Variant.class), results.keySet());
+        Map<Strategy, MatchResult> results = MapMatching.match(network, trip, Strategy.all(), MatchOptions.defaults());
+        assertEquals(Strategy.all(), results.keySet());
         for (MatchResult r : results.values()) {
             List<String> streets = new ArrayList<>();
             for (MatchedPoint p : r.points()) {
-                assertEquals(MatchStatus.MATCHED, p.status(), r.variant() + " point " + p.fix().index());
+                assertEquals(MatchStatus.MATCHED, p.status(), r.strategy() + " point " + p.fix().index());
                 String name = p.segment().name();
                 if (streets.isEmpty() || !streets.get(streets.size() - 1).equals(name)) {
                     streets.add(name);
                 }
             }
             assertEquals(List.of("Милана Видака", "Бранка Радичевића", "Здравка Челара"), streets,
-                    r.variant().code());
+                    r.strategy().code());
         }
     }
 }

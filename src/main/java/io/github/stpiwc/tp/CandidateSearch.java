@@ -1,0 +1,76 @@
+package io.github.stpiwc.tp;
+
+import io.github.stpiwc.geo.LocalFrame;
+import io.github.stpiwc.geo.Planar;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.stp.StpParameters;
+import io.github.stpiwc.trajectory.GpsFix;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * The states of one fix: each segment within the candidate radius of the fix, once per direction
+ * it may be driven in (oneways respected), with its emission.
+ */
+final class CandidateSearch {
+
+    private final RoadNetwork network;
+    private final TpProbabilities probabilities;
+    private final double radiusM;
+    private final StpParameters stp;
+
+    CandidateSearch(RoadNetwork network, TpParameters p, StpParameters stp) {
+        this.network = network;
+        this.probabilities = new TpProbabilities(p);
+        this.radiusM = p.radiusM();
+        this.stp = stp;
+    }
+
+    /**
+     * The states of a fix.
+     *
+     * @param headingRad the heading at the fix [rad]; NaN when undefined
+     * @param movedM     how far the fix lies from the previous fix used [m]
+     */
+    DirectedCandidate[] around(GpsFix fix, double headingRad, double movedM) {
+        LocalFrame f = LocalFrame.at(fix.latDeg(), fix.lonDeg());
+        double r = radiusM;
+        double dLat = r / LocalFrame.METRES_PER_DEG_LAT;
+        double dLon = r / f.metresPerDegLon();
+        List<DirectedCandidate> out = new ArrayList<>();
+        double kappa = probabilities.headingWeight(headingRad, movedM);
+        double hx = Math.cos(headingRad);
+        double hy = Math.sin(headingRad);
+        network.visitSegments(fix.lonDeg() - dLon, fix.latDeg() - dLat, fix.lonDeg() + dLon, fix.latDeg() + dLat,
+                stp.index(), e -> {
+                    double ax = f.x(e.first().lonDeg());
+                    double ay = f.y(e.first().latDeg());
+                    double bx = f.x(e.second().lonDeg());
+                    double by = f.y(e.second().latDeg());
+                    double d = Planar.pointSegmentDistance(0, 0, ax, ay, bx, by);
+                    if (d > r) {
+                        return;
+                    }
+                    double vx = bx - ax;
+                    double vy = by - ay;
+                    double len2 = vx * vx + vy * vy;
+                    double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, -(ax * vx + ay * vy) / len2));
+                    double distanceTerm = probabilities.distanceTerm(d);
+                    // cos of the angle a to the heading in way order, as the dot product of the unit
+                    // heading with the segment: against way order it is the opposite
+                    double cosInWayOrder = len2 == 0 ? Math.cos(Planar.angleToRoad(headingRad, 0, true))
+                            : (hx * vx + hy * vy) / Math.sqrt(len2);
+                    for (int dir = 0; dir < 2; dir++) {
+                        boolean wayOrder = dir == 0;
+                        if (!RoadRouter.canDrive(e, wayOrder)) {
+                            continue;
+                        }
+                        double cos = wayOrder ? cosInWayOrder : -cosInWayOrder;
+                        double headingTerm = Double.isNaN(headingRad) ? 0 : TpProbabilities.headingTerm(kappa, cos);
+                        out.add(new DirectedCandidate(e, wayOrder, wayOrder ? t : 1 - t, d, distanceTerm + headingTerm,
+                                f, headingRad));
+                    }
+                });
+        return out.toArray(new DirectedCandidate[0]);
+    }
+}

@@ -1,0 +1,66 @@
+package io.github.stpiwc.tp;
+
+/**
+ * The maths of TP's hidden Markov model, as log-likelihoods, apart from its bookkeeping (as
+ * GraphHopper keeps its HMM probabilities in one small class). The IWC terms of the thesis
+ * (distance d and angle a, section 2.3) become the emission; Newson and Krumm's comparison of the
+ * driven and the straight distance becomes the transition.
+ */
+public final class TpProbabilities {
+
+    /** A fix that moved less than this from the previous one gives its heading proportionally less weight [m]. */
+    public static final double HEADING_FULL_WEIGHT_M = 5;
+
+    private final double sigmaM;
+    private final double headingWeight;
+    private final double betaM;
+    private final double radiusM;
+
+    public TpProbabilities(TpParameters p) {
+        this.sigmaM = p.sigmaM();
+        this.headingWeight = p.headingWeight();
+        this.betaM = p.betaM();
+        this.radiusM = p.radiusM();
+    }
+
+    /** The distance term −½(d/σ)² of a candidate d metres from its fix [log-likelihood]. */
+    public double distanceTerm(double distanceM) {
+        return -0.5 * (distanceM / sigmaM) * (distanceM / sigmaM);
+    }
+
+    /**
+     * The weight κ of the heading term for a fix that moved {@code movedM} from the previous one:
+     * the full κ from {@value #HEADING_FULL_WEIGHT_M} m on, proportionally less below (a short move
+     * says little of the direction), 0 while the heading is undefined [1].
+     */
+    public double headingWeight(double headingRad, double movedM) {
+        return Double.isNaN(headingRad) ? 0 : headingWeight * Math.min(1, movedM / HEADING_FULL_WEIGHT_M);
+    }
+
+    /**
+     * The heading term −κ·(1 − cos a), a the angle between the heading and the candidate's
+     * direction of travel [log-likelihood]: 0 along the heading, −2κ against it.
+     */
+    public static double headingTerm(double kappa, double cosA) {
+        return -kappa * (1 - cosA);
+    }
+
+    /**
+     * The transition term −|route − straight| / β: the driving distance between two candidates
+     * against the straight distance between their fixes [log-likelihood].
+     */
+    public double transitionTerm(double routeM, double straightM) {
+        return -Math.abs(routeM - straightM) / betaM;
+    }
+
+    /**
+     * The farthest driving distance between candidates of two fixes: the STP ellipse of the fixes
+     * bounds the vehicle's own path by its major axis 2L, and each candidate lies up to the
+     * candidate radius off its fix [m].
+     *
+     * @param semiMajorM L of the STP window of the two fixes [m]
+     */
+    public double reachableM(double semiMajorM) {
+        return 2 * semiMajorM + 2 * radiusM;
+    }
+}
