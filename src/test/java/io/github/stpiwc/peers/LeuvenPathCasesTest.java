@@ -27,8 +27,8 @@ class LeuvenPathCasesTest extends PeerSuite {
     private static final String NE = "test_nonemitting.py ";
 
     /** The trace of test_path.py begins before A, nearer the road to X than A-B. */
-    private static final String STARTS_ON_XA = "the first two fixes lie before A, 14 m from XA and 16 m from AB: "
-            + "TP starts on XA";
+    private static final String STARTS_ON_XA = "the first two fixes lie before A, 18 and 14 m from XA "
+            + "against 18 and 16 m from AB: TP starts on XA";
 
     @Override
     List<PeerCase> cases() {

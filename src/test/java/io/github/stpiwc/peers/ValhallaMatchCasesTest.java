@@ -78,9 +78,9 @@ class ValhallaMatchCasesTest extends PeerSuite {
         for (String t : List.of("03412", "01324", "02431")) {
             PeerCase c = backwardOnOneway(t, List.of("DA", "AB"));
             if (t.equals("03412")) {
-                c = c.differs(new KnownDifference(SAME_SEGMENT_BACK + "; and fix 0, 20 m up DA, is put on AB: "
-                                + "the route via A is 19 m longer than the line to fix 3 (-3.8), the 20 m snap only -3.1",
-                                r -> assertRoads(List.of("AB"), r)), Mode.values());
+                c = c.differs(new KnownDifference(SAME_SEGMENT_BACK + "; and fix 0, 20 m up DA, is put on AB: the "
+                        + "route via A is 19 m longer than the line to fix 3 (-3.8), the 20 m snap only -3.1",
+                        r -> assertRoads(List.of("AB"), r)), Mode.values());
             }
             cases.add(c);
         }
