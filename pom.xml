@@ -26,6 +26,7 @@
     <test.excludedGroups>browser</test.excludedGroups>
     <test.groups></test.groups>
     <jazzer.version>0.30.0</jazzer.version>
+    <archunit.version>1.5.1</archunit.version>
     <!-- Jazzer's sanitizer hooks cost seconds to install: off for the seed-only runs of mvn test,
          on for fuzzing with -Djazzer.hooks=true (README.md, Fuzzing) -->
     <jazzer.hooks>false</jazzer.hooks>
@@ -84,6 +85,13 @@
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <version>${junit.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- the package dependencies are checked in a test: one way, no cycle -->
+      <groupId>com.tngtech.archunit</groupId>
+      <artifactId>archunit</artifactId>
+      <version>${archunit.version}</version>
       <scope>test</scope>
     </dependency>
     <dependency>

@@ -1,0 +1,143 @@
+package io.github.stpiwc.matching;
+
+import static io.github.stpiwc.Plane.fix;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.stpiwc.trajectory.GpsFix;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The loop that drives a matcher and times each point by the update that took its fix. */
+class MatchLoopTest {
+
+    /** What fix 0 costs; fix i costs i + 1 times as much: a later update costs more than any slack allowed [ns]. */
+    private static final long STEP_NS = 2_000_000;
+
+    /**
+     * A matcher that spends a known time on each fix and decides each fix {@code lag} fixes later,
+     * the rest at the end, as a lagged strategy does.
+     */
+    private static final class Lagged implements Matcher {
+        private final int lag;
+        private final List<GpsFix> waiting = new ArrayList<>();
+
+        Lagged(int lag) {
+            this.lag = lag;
+        }
+
+        @Override
+        public Strategy strategy() {
+            return Strategy.TP;
+        }
+
+        @Override
+        public List<MatchedPoint> update(GpsFix fix) {
+            busy(STEP_NS * (fix.index() + 1)); // fix i costs (i + 1) * 2 ms
+            waiting.add(fix);
+            List<MatchedPoint> out = new ArrayList<>();
+            while (waiting.size() > lag) {
+                out.add(point(waiting.remove(0)));
+            }
+            return out;
+        }
+
+        @Override
+        public List<MatchedPoint> finish() {
+            List<MatchedPoint> out = new ArrayList<>();
+            for (GpsFix f : waiting) {
+                out.add(point(f));
+            }
+            waiting.clear();
+            return out;
+        }
+
+        private static MatchedPoint point(GpsFix f) {
+            return MatchedPoint.unmatched(f, MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.NO_CANDIDATE);
+        }
+
+        @Override
+        public MatcherState snapshot() {
+            throw new UnsupportedOperationException();
+        }
+
+        @Override
+        public void restore(MatcherState state) {
+            throw new UnsupportedOperationException();
+        }
+
+        private static void busy(long nanos) {
+            long end = System.nanoTime() + nanos;
+            while (System.nanoTime() < end) {
+                Thread.onSpinWait();
+            }
+        }
+    }
+
+    private static List<MatchedPoint> run(int lag, int fixes) {
+        MatchLoop loop = new MatchLoop(new Lagged(lag));
+        List<MatchedPoint> out = new ArrayList<>();
+        for (int i = 0; i < fixes; i++) {
+            out.addAll(loop.feed(fix(i, i, 10 * i, 0, 10)));
+        }
+        out.addAll(loop.finish());
+        return out;
+    }
+
+    @Test
+    void aPointDecidedAtOnceGetsTheTimeOfItsOwnUpdate() {
+        List<MatchedPoint> out = run(0, 4);
+        for (MatchedPoint p : out) {
+            long expected = STEP_NS * (p.fix().index() + 1);
+            assertTrue(p.nanos() >= expected && p.nanos() < expected + STEP_NS * 3 / 2, p.fix().index() + ": " + p.nanos());
+        }
+    }
+
+    @Test
+    void aPointDecidedLaterStillGetsTheTimeOfTheUpdateThatTookItsFix() {
+        List<MatchedPoint> out = run(2, 5);
+        assertEquals(List.of(0, 1, 2, 3, 4), out.stream().map(p -> p.fix().index()).toList());
+        for (MatchedPoint p : out) {
+            long expected = STEP_NS * (p.fix().index() + 1);
+            assertTrue(p.nanos() >= expected && p.nanos() < expected + STEP_NS * 3 / 2, p.fix().index() + ": " + p.nanos());
+        }
+    }
+
+    @Test
+    void aFixThatGetsNoMatchIsSkippedWhenLaterMatchesComeOut() {
+        MatchLoop loop = new MatchLoop(new Matcher() {
+            @Override
+            public Strategy strategy() {
+                return Strategy.S0;
+            }
+
+            @Override
+            public List<MatchedPoint> update(GpsFix fix) {
+                // like the thesis's variants: nothing for the first two fixes
+                return fix.index() < 2 ? List.of()
+                        : List.of(MatchedPoint.unmatched(fix, fix.index() - 2, Strategy.S0, MatchStatus.NO_CANDIDATE));
+            }
+
+            @Override
+            public List<MatchedPoint> finish() {
+                return List.of();
+            }
+
+            @Override
+            public MatcherState snapshot() {
+                throw new UnsupportedOperationException();
+            }
+
+            @Override
+            public void restore(MatcherState state) {
+                throw new UnsupportedOperationException();
+            }
+        });
+        assertTrue(loop.feed(fix(0, 0, 0, 0, 1)).isEmpty());
+        assertTrue(loop.feed(fix(1, 1, 1, 0, 1)).isEmpty());
+        MatchedPoint third = loop.feed(fix(2, 2, 2, 0, 1)).get(0);
+        assertEquals(2, third.fix().index());
+        assertTrue(third.nanos() > 0);
+    }
+}
