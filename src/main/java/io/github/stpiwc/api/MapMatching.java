@@ -20,6 +20,7 @@ import java.io.InputStream;
 import java.nio.file.Path;
 import java.util.Collection;
 import java.util.EnumMap;
+import java.util.List;
 import java.util.Map;
 
 /**
@@ -35,9 +36,6 @@ import java.util.Map;
  * }</pre>
  */
 public final class MapMatching {
-
-    /** The fewest fixes a trip must have: the thesis's window of two fixes matches the third. */
-    public static final int MIN_FIXES = 3;
 
     private MapMatching() {
     }
@@ -82,21 +80,21 @@ public final class MapMatching {
     /**
      * Matches a whole trip with one strategy, fix by fix as online.
      *
-     * @throws TripTooShortException when the trip has fewer than {@value #MIN_FIXES} fixes
+     * @throws TripTooShortException when the trip has fewer fixes than the strategy needs
      */
     public static MatchResult match(RoadNetwork network, Trajectory trip, Strategy strategy, MatchOptions options) {
-        requireMatchable(trip);
+        requireMatchable(trip, List.of(strategy));
         return MatchLoop.run(matcher(network, strategy, options), trip);
     }
 
     /**
      * Matches a whole trip with each strategy asked; results in strategy order.
      *
-     * @throws TripTooShortException when the trip has fewer than {@value #MIN_FIXES} fixes
+     * @throws TripTooShortException when the trip has fewer fixes than one of the strategies needs
      */
     public static Map<Strategy, MatchResult> match(RoadNetwork network, Trajectory trip,
                                                    Collection<Strategy> strategies, MatchOptions options) {
-        requireMatchable(trip);
+        requireMatchable(trip, strategies);
         Map<Strategy, MatchResult> out = new EnumMap<>(Strategy.class);
         for (Strategy s : strategies) {
             out.put(s, MatchLoop.run(matcher(network, s, options), trip));
@@ -104,12 +102,20 @@ public final class MapMatching {
         return out;
     }
 
-    /** Refuses a trip of fewer than {@value #MIN_FIXES} fixes, naming how many rows were skipped as bad. */
-    public static void requireMatchable(Trajectory t) {
-        if (t.size() < MIN_FIXES) {
+    /**
+     * Refuses a trip with fewer fixes than one of the strategies needs ({@link Strategy#minFixes()}),
+     * naming how many rows were skipped as bad.
+     */
+    public static void requireMatchable(Trajectory t, Collection<Strategy> strategies) {
+        int need = 1;
+        for (Strategy s : strategies) {
+            need = Math.max(need, s.minFixes());
+        }
+        if (t.size() < need) {
             throw new TripTooShortException(t.source() + ": " + t.size() + " point" + (t.size() == 1 ? "" : "s")
                     + (t.skippedRows() > 0 ? " (" + t.skippedRows() + " bad rows skipped)" : "")
-                    + ": nothing to match (STP-IWC needs at least 3: the window of two fixes matches the third)");
+                    + ": nothing to match (" + (need == 3
+                    ? "STP-IWC needs at least 3: the window of two fixes matches the third)" : "no fix)"));
         }
     }
 }

@@ -4,6 +4,7 @@ import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchLoop;
 import io.github.stpiwc.matching.Matcher;
+import io.github.stpiwc.matching.MatcherState;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.SegmentIndex;
@@ -12,8 +13,11 @@ import io.github.stpiwc.osm.RoadProfile;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
 import java.io.BufferedInputStream;
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.ObjectOutputStream;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
@@ -54,8 +58,12 @@ public final class MatchBenchmark {
      * @param p50Us              median latency of one point with the index [µs]
      * @param p99Us              99th-percentile latency of one point with the index [µs]
      * @param fullScanPointsPerS matched points per second with the full scan
+     * @param stateMeanBytes     mean size of the trip's online state, Java-serialized, over the fixes
+     *                           of the trip (a snapshot after every 10th fix) [bytes]
+     * @param stateMaxBytes      the largest of those snapshots [bytes]
      */
-    public record VariantFigures(double pointsPerS, double p50Us, double p99Us, double fullScanPointsPerS) {
+    public record VariantFigures(double pointsPerS, double p50Us, double p99Us, double fullScanPointsPerS,
+                                 double stateMeanBytes, long stateMaxBytes) {
     }
 
     /**
@@ -166,8 +174,34 @@ public final class MatchBenchmark {
             m.update(fixes.get(i));
         }
         double scanPerS = Math.max(0, scanPoints - 2) / ((System.nanoTime() - t0) / 1e9);
+        // the online state, as a streaming engine checkpoints it, after every 10th fix
+        Matcher sized = MapMatching.matcher(network, v, indexed);
+        long stateBytes = 0;
+        long stateMax = 0;
+        int states = 0;
+        for (int i = 0; i < fixes.size(); i++) {
+            sized.update(fixes.get(i));
+            if (i % 10 == 9) {
+                long b = serializedBytes(sized.snapshot());
+                stateBytes += b;
+                stateMax = Math.max(stateMax, b);
+                states++;
+            }
+        }
         return new VariantFigures(pointsPerS, percentile(latencies, n, 0.50) / 1e3,
-                percentile(latencies, n, 0.99) / 1e3, scanPerS);
+                percentile(latencies, n, 0.99) / 1e3, scanPerS, states == 0 ? 0 : (double) stateBytes / states,
+                stateMax);
+    }
+
+    /** The size of a state written with Java serialization [bytes]. */
+    static long serializedBytes(MatcherState state) {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        try (ObjectOutputStream out = new ObjectOutputStream(bytes)) {
+            out.writeObject(state);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return bytes.size();
     }
 
     private static double percentile(long[] sorted, int n, double q) {

@@ -30,7 +30,8 @@ import picocli.CommandLine.Spec;
 @Command(name = "bench", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Measure loading (against a bare SAX pass over the same file) and, per variant, matching "
                 + "throughput and per-point latency after warm-up, with the spatial index and with the thesis's "
-                + "full scan. Single-threaded: figures are for one core."})
+                + "full scan, and the size of a trip's online state as a streaming engine checkpoints it (Java "
+                + "serialization). Single-threaded: figures are for one core."})
 final class BenchCommand implements Callable<Integer> {
 
     @Spec
@@ -73,7 +74,7 @@ final class BenchCommand implements Callable<Integer> {
                     + "--full-scan-points >= 3");
         }
         Trajectory t = new TripReader(matching.tripOptions()).read(trip);
-        MapMatching.requireMatchable(t);
+        MapMatching.requireMatchable(t, matching.variantSet());
         if (!Files.isRegularFile(osm)) {
             throw new io.github.stpiwc.InputException(osm, 0, 0, "no such file");
         }
@@ -86,12 +87,14 @@ final class BenchCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "load: %.3f s, %.1f MB/s; bare SAX pass %.3f s (load / SAX = %.2f, median of %d paired "
                 + "runs %.2f); heap after load %.1f MB%n", f.loadS(), f.loadMbPerS(), f.saxOnlyS(),
                 f.loadS() / f.saxOnlyS(), loadRuns, f.pairedRatio(), f.heapAfterLoadMb());
-        out.println("| variant | points/s | p50 us | p99 us | full-scan points/s | index / full scan |");
-        out.println("|---|---|---|---|---|---|");
+        out.println("| variant | points/s | p50 us | p99 us | full-scan points/s | index / full scan "
+                + "| state bytes, mean | max |");
+        out.println("|---|---|---|---|---|---|---|---|");
         for (Map.Entry<Strategy, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {
             MatchBenchmark.VariantFigures v = e.getValue();
-            out.printf(Locale.ROOT, "| %s | %.0f | %.2f | %.2f | %.0f | %.0fx |%n", e.getKey().code(), v.pointsPerS(),
-                    v.p50Us(), v.p99Us(), v.fullScanPointsPerS(), v.pointsPerS() / v.fullScanPointsPerS());
+            out.printf(Locale.ROOT, "| %s | %.0f | %.2f | %.2f | %.0f | %.0fx | %.0f | %d |%n", e.getKey().code(),
+                    v.pointsPerS(), v.p50Us(), v.p99Us(), v.fullScanPointsPerS(), v.pointsPerS() / v.fullScanPointsPerS(),
+                    v.stateMeanBytes(), v.stateMaxBytes());
         }
         if (json != null) {
             AtomicFile.write(json, p -> writeJson(p, f));
@@ -128,6 +131,8 @@ final class BenchCommand implements Callable<Integer> {
                 g.writeNumberField("p50_us", e.getValue().p50Us());
                 g.writeNumberField("p99_us", e.getValue().p99Us());
                 g.writeNumberField("fullscan_points_per_s", e.getValue().fullScanPointsPerS());
+                g.writeNumberField("state_mean_bytes", e.getValue().stateMeanBytes());
+                g.writeNumberField("state_max_bytes", e.getValue().stateMaxBytes());
                 g.writeEndObject();
             }
             g.writeEndObject();

@@ -34,8 +34,16 @@ public final class Main implements Runnable {
 
     /** Runs a command line with the given streams and returns its exit code, never throwing. */
     public static int run(String[] args, PrintWriter out, PrintWriter err) {
+        return execute(new CommandLine(new Main()), args, out, err);
+    }
+
+    /**
+     * Executes a command line with this tool's handling: parameter errors are exit 2 with a hint,
+     * errors of the run one line with their exit code, and an internal error's stack trace only under
+     * {@code --debug}.
+     */
+    static int execute(CommandLine cli, String[] args, PrintWriter out, PrintWriter err) {
         boolean debug = Arrays.asList(args).contains("--debug");
-        CommandLine cli = new CommandLine(new Main());
         cli.setOut(out);
         cli.setErr(err);
         cli.setCaseInsensitiveEnumValuesAllowed(true);

@@ -77,7 +77,7 @@ final class MatchCommand implements Callable<Integer> {
         var profile = matching.roadProfile();
         try (OutputDirectory dir = OutputDirectory.open(out, LocalDateTime.now())) {
             Trajectory t = MapMatching.readTrip(trip, tripOptions);
-            MapMatching.requireMatchable(t);
+            MapMatching.requireMatchable(t, variants);
             LoadedNetwork loaded = MapMatching.loadNetwork(osm, profile);
             RoadNetwork network = loaded.network();
             Map<Strategy, MatchResult> results = MapMatching.match(network, t, variants, options);

@@ -4,6 +4,7 @@ import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.LongSupplier;
 
 /**
  * The loop that drives a {@link Matcher} over a trip, fix by fix, and times it: batch matching,
@@ -15,6 +16,7 @@ import java.util.List;
 public final class MatchLoop {
 
     private final Matcher matcher;
+    private final LongSupplier clock;
     /** Indices and times of the fixes taken whose match has not come out yet, oldest first. */
     private int[] waitingIndex = new int[8];
     private long[] waitingNanos = new long[8];
@@ -22,7 +24,13 @@ public final class MatchLoop {
     private int size;
 
     public MatchLoop(Matcher matcher) {
+        this(matcher, System::nanoTime);
+    }
+
+    /** A loop timed by another clock [ns]. */
+    MatchLoop(Matcher matcher, LongSupplier clock) {
         this.matcher = matcher;
+        this.clock = clock;
     }
 
     /** The matcher driven. */
@@ -32,18 +40,18 @@ public final class MatchLoop {
 
     /** Feeds one fix and returns the matches it decided, each with its time. */
     public List<MatchedPoint> feed(GpsFix fix) {
-        long t0 = System.nanoTime();
+        long t0 = clock.getAsLong();
         List<MatchedPoint> out = matcher.update(fix);
-        long nanos = System.nanoTime() - t0;
+        long nanos = clock.getAsLong() - t0;
         push(fix.index(), nanos);
         return timed(out, 0);
     }
 
     /** Ends the trip and returns the matches still waiting, each with its time. */
     public List<MatchedPoint> finish() {
-        long t0 = System.nanoTime();
+        long t0 = clock.getAsLong();
         List<MatchedPoint> out = matcher.finish();
-        long nanos = System.nanoTime() - t0;
+        long nanos = clock.getAsLong() - t0;
         return timed(out, out.isEmpty() ? 0 : nanos / out.size());
     }
 

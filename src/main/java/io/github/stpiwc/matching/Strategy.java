@@ -11,26 +11,36 @@ import java.util.Set;
  */
 public enum Strategy {
     /** IWC with constant weights, thesis section 3.3.1, Algorithm 4. */
-    S0("S0", true, false),
+    S0("S0", true, false, 3),
     /** Generalized IWC, thesis section 3.3.2, Algorithm 5. */
-    GV("GV", true, false),
+    GV("GV", true, false, 3),
     /** Advanced IWC, thesis section 3.3.3, Algorithm 6. */
-    AV("AV", false, false),
+    AV("AV", false, false, 3),
     /** Classic STP-IWC, thesis section 3.2, Algorithm 3. */
-    IWC("iwc", false, false),
+    IWC("iwc", false, false, 3),
     /** Topology-aware matching beyond the thesis: a Viterbi path over the road network. */
-    TP("TP", false, true),
+    TP("TP", false, true, 1),
     /** Point-to-curve (thesis section 1.3): each fix snapped to the nearest segment, the reference. */
-    NEAREST("nearest", true, false);
+    NEAREST("nearest", true, false, 1);
 
     private final String code;
     private final boolean lowerWins;
     private final boolean followsPath;
+    private final int minFixes;
 
-    Strategy(String code, boolean lowerWins, boolean followsPath) {
+    Strategy(String code, boolean lowerWins, boolean followsPath, int minFixes) {
         this.code = code;
         this.lowerWins = lowerWins;
         this.followsPath = followsPath;
+        this.minFixes = minFixes;
+    }
+
+    /**
+     * The fewest fixes a trip needs for this strategy to match any: 3 for the thesis's variants,
+     * whose window of two fixes matches the third; 1 for the others.
+     */
+    public int minFixes() {
+        return minFixes;
     }
 
     /** The code in file names and tables: S0, GV, AV, iwc, TP or nearest. */

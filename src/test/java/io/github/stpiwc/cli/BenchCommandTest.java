@@ -32,7 +32,8 @@ class BenchCommandTest {
         assertEquals(f.path("map_bytes").asDouble() / 1e6 / f.path("load_s").asDouble(),
                 f.path("load_mb_per_s").asDouble(), 1e-9);
         JsonNode av = f.path("variants").path("AV");
-        for (String key : List.of("points_per_s", "p50_us", "p99_us", "fullscan_points_per_s")) {
+        for (String key : List.of("points_per_s", "p50_us", "p99_us", "fullscan_points_per_s",
+                "state_mean_bytes", "state_max_bytes")) {
             assertTrue(av.path(key).isNumber() && av.path(key).asDouble() > 0, key + " in " + av);
         }
         assertTrue(av.path("p50_us").asDouble() <= av.path("p99_us").asDouble(), av.toString());

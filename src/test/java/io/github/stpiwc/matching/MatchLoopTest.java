@@ -12,14 +12,17 @@ import org.junit.jupiter.api.Test;
 /** The loop that drives a matcher and times each point by the update that took its fix. */
 class MatchLoopTest {
 
-    /** What fix 0 costs; fix i costs i + 1 times as much: a later update costs more than any slack allowed [ns]. */
-    private static final long STEP_NS = 2_000_000;
+    /** What fix 0 costs on the loop's clock; fix i costs i + 1 times as much [ns]. */
+    private static final long STEP_NS = 1_000;
+
+    /** The clock the loop reads: it moves only when a matcher spends time. */
+    private final long[] now = {0};
 
     /**
      * A matcher that spends a known time on each fix and decides each fix {@code lag} fixes later,
      * the rest at the end, as a lagged strategy does.
      */
-    private static final class Lagged implements Matcher {
+    private final class Lagged implements Matcher {
         private final int lag;
         private final List<GpsFix> waiting = new ArrayList<>();
 
@@ -34,7 +37,7 @@ class MatchLoopTest {
 
         @Override
         public List<MatchedPoint> update(GpsFix fix) {
-            busy(STEP_NS * (fix.index() + 1)); // fix i costs (i + 1) * 2 ms
+            now[0] += STEP_NS * (fix.index() + 1);
             waiting.add(fix);
             List<MatchedPoint> out = new ArrayList<>();
             while (waiting.size() > lag) {
@@ -45,6 +48,7 @@ class MatchLoopTest {
 
         @Override
         public List<MatchedPoint> finish() {
+            now[0] += 60; // deciding what waits
             List<MatchedPoint> out = new ArrayList<>();
             for (GpsFix f : waiting) {
                 out.add(point(f));
@@ -66,17 +70,10 @@ class MatchLoopTest {
         public void restore(MatcherState state) {
             throw new UnsupportedOperationException();
         }
-
-        private static void busy(long nanos) {
-            long end = System.nanoTime() + nanos;
-            while (System.nanoTime() < end) {
-                Thread.onSpinWait();
-            }
-        }
     }
 
-    private static List<MatchedPoint> run(int lag, int fixes) {
-        MatchLoop loop = new MatchLoop(new Lagged(lag));
+    private List<MatchedPoint> run(int lag, int fixes) {
+        MatchLoop loop = new MatchLoop(new Lagged(lag), () -> now[0]);
         List<MatchedPoint> out = new ArrayList<>();
         for (int i = 0; i < fixes; i++) {
             out.addAll(loop.feed(fix(i, i, 10 * i, 0, 10)));
@@ -88,20 +85,15 @@ class MatchLoopTest {
     @Test
     void aPointDecidedAtOnceGetsTheTimeOfItsOwnUpdate() {
         List<MatchedPoint> out = run(0, 4);
-        for (MatchedPoint p : out) {
-            long expected = STEP_NS * (p.fix().index() + 1);
-            assertTrue(p.nanos() >= expected && p.nanos() < expected + STEP_NS * 3 / 2, p.fix().index() + ": " + p.nanos());
-        }
+        assertEquals(List.of(1_000L, 2_000L, 3_000L, 4_000L), out.stream().map(MatchedPoint::nanos).toList());
     }
 
     @Test
     void aPointDecidedLaterStillGetsTheTimeOfTheUpdateThatTookItsFix() {
         List<MatchedPoint> out = run(2, 5);
         assertEquals(List.of(0, 1, 2, 3, 4), out.stream().map(p -> p.fix().index()).toList());
-        for (MatchedPoint p : out) {
-            long expected = STEP_NS * (p.fix().index() + 1);
-            assertTrue(p.nanos() >= expected && p.nanos() < expected + STEP_NS * 3 / 2, p.fix().index() + ": " + p.nanos());
-        }
+        // fixes 3 and 4 are decided by finish, whose 60 ns they share
+        assertEquals(List.of(1_000L, 2_000L, 3_000L, 4_030L, 5_030L), out.stream().map(MatchedPoint::nanos).toList());
     }
 
     @Test
@@ -114,6 +106,7 @@ class MatchLoopTest {
 
             @Override
             public List<MatchedPoint> update(GpsFix fix) {
+                now[0] += 100L * (fix.index() + 1);
                 // like the thesis's variants: nothing for the first two fixes
                 return fix.index() < 2 ? List.of()
                         : List.of(MatchedPoint.unmatched(fix, fix.index() - 2, Strategy.S0, MatchStatus.NO_CANDIDATE));
@@ -133,11 +126,11 @@ class MatchLoopTest {
             public void restore(MatcherState state) {
                 throw new UnsupportedOperationException();
             }
-        });
+        }, () -> now[0]);
         assertTrue(loop.feed(fix(0, 0, 0, 0, 1)).isEmpty());
         assertTrue(loop.feed(fix(1, 1, 1, 0, 1)).isEmpty());
         MatchedPoint third = loop.feed(fix(2, 2, 2, 0, 1)).get(0);
         assertEquals(2, third.fix().index());
-        assertTrue(third.nanos() > 0);
+        assertEquals(300, third.nanos(), "the time of its own update, not of the two without a match");
     }
 }
