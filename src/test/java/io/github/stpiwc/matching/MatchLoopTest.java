@@ -22,7 +22,20 @@ class MatchLoopTest {
      * A matcher that spends a known time on each fix and decides each fix {@code lag} fixes later,
      * the rest at the end, as a lagged strategy does.
      */
-    private final class Lagged implements Matcher {
+    /** A test matcher whose state is never asked for. */
+    private abstract static class Stateless implements Matcher {
+        @Override
+        public MatcherState snapshot() {
+            throw new UnsupportedOperationException("not needed here");
+        }
+
+        @Override
+        public void restore(MatcherState state) {
+            throw new UnsupportedOperationException("not needed here");
+        }
+    }
+
+    private final class Lagged extends Stateless {
         private final int lag;
         private final List<GpsFix> waiting = new ArrayList<>();
 
@@ -60,16 +73,6 @@ class MatchLoopTest {
         private static MatchedPoint point(GpsFix f) {
             return MatchedPoint.unmatched(f, MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.NO_CANDIDATE);
         }
-
-        @Override
-        public MatcherState snapshot() {
-            throw new UnsupportedOperationException();
-        }
-
-        @Override
-        public void restore(MatcherState state) {
-            throw new UnsupportedOperationException();
-        }
     }
 
     private List<MatchedPoint> run(int lag, int fixes) {
@@ -98,7 +101,7 @@ class MatchLoopTest {
 
     @Test
     void aFixThatGetsNoMatchIsSkippedWhenLaterMatchesComeOut() {
-        MatchLoop loop = new MatchLoop(new Matcher() {
+        MatchLoop loop = new MatchLoop(new Stateless() {
             @Override
             public Strategy strategy() {
                 return Strategy.S0;
@@ -115,16 +118,6 @@ class MatchLoopTest {
             @Override
             public List<MatchedPoint> finish() {
                 return List.of();
-            }
-
-            @Override
-            public MatcherState snapshot() {
-                throw new UnsupportedOperationException();
-            }
-
-            @Override
-            public void restore(MatcherState state) {
-                throw new UnsupportedOperationException();
             }
         }, () -> now[0]);
         assertTrue(loop.feed(fix(0, 0, 0, 0, 1)).isEmpty());
