@@ -4,9 +4,10 @@ import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.iwc.IwcParameters;
 import io.github.stpiwc.stp.StpParameters;
 import io.github.stpiwc.tp.TpParameters;
+import io.github.stpiwc.trajectory.TripOptions;
 import java.util.List;
 import java.util.Locale;
-import java.util.function.Function;
+import java.util.function.Supplier;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import picocli.CommandLine.IDefaultValueProvider;
@@ -21,37 +22,39 @@ import picocli.CommandLine.Model.OptionSpec;
 final class Defaults implements IDefaultValueProvider {
 
     /** A flag and the record component it sets. */
-    private record Flag(String name, String component, Function<MatchOptions, Object> value) {
+    private record Flag(String name, String component, Supplier<Object> value) {
     }
-
-    private static final List<Flag> FLAGS = List.of(
-            new Flag("--min-distance", "minDistanceM", o -> o.stp().minDistanceM()),
-            new Flag("--min-axis", "minAxisM", o -> o.stp().minAxisM()),
-            new Flag("--max-axis", "maxAxisM", o -> o.stp().maxAxisM()),
-            new Flag("--grow-if-empty", "growIfEmpty", o -> o.stp().growIfEmpty()),
-            new Flag("--window", "rule", o -> o.stp().rule()),
-            new Flag("--window-index", "index", o -> o.stp().index()),
-            new Flag("--wd", "constantWd", o -> o.iwc().constantWd()),
-            new Flag("--eps-distance", "epsDistanceM", o -> o.iwc().epsDistanceM()),
-            new Flag("--eps-angle", "epsAngleRad", o -> o.iwc().epsAngleRad()),
-            new Flag("--tp-lag", "lag", o -> o.tp().offline() ? "full" : o.tp().lag()),
-            new Flag("--tp-radius", "radiusM", o -> o.tp().radiusM()),
-            new Flag("--tp-sigma", "sigmaM", o -> o.tp().sigmaM()),
-            new Flag("--tp-heading", "headingWeight", o -> o.tp().headingWeight()),
-            new Flag("--tp-beta", "betaM", o -> o.tp().betaM()),
-            new Flag("--tp-uturn", "uTurnPenaltyM", o -> o.tp().uTurnPenaltyM()),
-            new Flag("--tp-max-gap", "maxGapS", o -> o.tp().maxGapS()),
-            new Flag("--tp-min-move", "minMoveM", o -> o.tp().minMoveM()));
 
     private static final MatchOptions DEFAULTS = new MatchOptions(StpParameters.defaults(), IwcParameters.defaults(),
             TpParameters.defaults());
+
+    private static final List<Flag> FLAGS = List.of(
+            new Flag("--min-distance", "minDistanceM", () -> DEFAULTS.stp().minDistanceM()),
+            new Flag("--min-axis", "minAxisM", () -> DEFAULTS.stp().minAxisM()),
+            new Flag("--max-axis", "maxAxisM", () -> DEFAULTS.stp().maxAxisM()),
+            new Flag("--grow-if-empty", "growIfEmpty", () -> DEFAULTS.stp().growIfEmpty()),
+            new Flag("--window", "rule", () -> DEFAULTS.stp().rule()),
+            new Flag("--window-index", "index", () -> DEFAULTS.stp().index()),
+            new Flag("--wd", "constantWd", () -> DEFAULTS.iwc().constantWd()),
+            new Flag("--eps-distance", "epsDistanceM", () -> DEFAULTS.iwc().epsDistanceM()),
+            new Flag("--eps-angle", "epsAngleRad", () -> DEFAULTS.iwc().epsAngleRad()),
+            new Flag("--tp-lag", "lag", () -> DEFAULTS.tp().offline() ? "full" : DEFAULTS.tp().lag()),
+            new Flag("--tp-radius", "radiusM", () -> DEFAULTS.tp().radiusM()),
+            new Flag("--tp-sigma", "sigmaM", () -> DEFAULTS.tp().sigmaM()),
+            new Flag("--tp-heading", "headingWeight", () -> DEFAULTS.tp().headingWeight()),
+            new Flag("--tp-beta", "betaM", () -> DEFAULTS.tp().betaM()),
+            new Flag("--tp-uturn", "uTurnPenaltyM", () -> DEFAULTS.tp().uTurnPenaltyM()),
+            new Flag("--tp-max-gap", "maxGapS", () -> DEFAULTS.tp().maxGapS()),
+            new Flag("--tp-min-move", "minMoveM", () -> DEFAULTS.tp().minMoveM()),
+            new Flag("--speed-unit", "speedUnit", () -> TripOptions.defaults().speedUnit()),
+            new Flag("--zone", "zone", () -> TripOptions.defaults().zone()));
 
     @Override
     public String defaultValue(ArgSpec arg) {
         if (arg instanceof OptionSpec o) {
             for (Flag f : FLAGS) {
                 if (f.name.equals(o.longestName())) {
-                    return text(f.value.apply(DEFAULTS));
+                    return text(f.value.get());
                 }
             }
         }

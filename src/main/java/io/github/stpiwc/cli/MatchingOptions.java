@@ -122,7 +122,7 @@ final class MatchingOptions {
                     + "match [m] (default: ${DEFAULT-VALUE}).")
     double tpMinMoveM;
 
-    @Option(names = "--speed-unit", paramLabel = "mps|kmh", defaultValue = "mps",
+    @Option(names = "--speed-unit", paramLabel = "mps|kmh",
             description = "Unit of the speed column of a plain CSV trip: mps (m/s, default) or kmh (km/h).")
     SpeedUnit speedUnit;
 
@@ -130,7 +130,7 @@ final class MatchingOptions {
             description = "Skip trip rows that cannot be read (and report how many) instead of stopping at the first.")
     boolean skipBadRows;
 
-    @Option(names = "--zone", paramLabel = "ZONE", defaultValue = "UTC", converter = ZoneConverter.class,
+    @Option(names = "--zone", paramLabel = "ZONE", converter = ZoneConverter.class,
             description = "Time zone of trip timestamps that carry no offset, such as the MATLAB export's "
                     + "(default: ${DEFAULT-VALUE}).")
     ZoneId zone;

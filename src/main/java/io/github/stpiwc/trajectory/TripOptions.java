@@ -1,7 +1,6 @@
 package io.github.stpiwc.trajectory;
 
 import java.time.ZoneId;
-import java.time.ZoneOffset;
 
 /**
  * How to read a trip file.
@@ -14,6 +13,6 @@ public record TripOptions(SpeedUnit speedUnit, boolean skipBadRows, ZoneId zone)
 
     /** m/s, fail on the first bad row, UTC. */
     public static TripOptions defaults() {
-        return new TripOptions(SpeedUnit.MPS, false, ZoneOffset.UTC);
+        return new TripOptions(SpeedUnit.MPS, false, ZoneId.of("UTC"));
     }
 }
