@@ -1,5 +1,6 @@
 package io.github.stpiwc.bench;
 
+import io.github.stpiwc.InputException;
 import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchLoop;
@@ -26,6 +27,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.zip.GZIPInputStream;
 import org.xml.sax.SAXException;
+import org.xml.sax.SAXParseException;
 import org.xml.sax.helpers.DefaultHandler;
 
 /**
@@ -212,14 +214,16 @@ public final class MatchBenchmark {
     }
 
     /** A SAX pass over the file, with the reader's parser settings, that builds nothing [s]. */
-    static double saxOnlySeconds(Path osm) throws IOException {
+    static double saxOnlySeconds(Path osm) {
         long t0 = System.nanoTime();
         try (InputStream raw = new BufferedInputStream(Files.newInputStream(osm), 1 << 16)) {
             InputStream in = osm.getFileName().toString().endsWith(".gz")
                     ? new BufferedInputStream(new GZIPInputStream(raw, 1 << 16), 1 << 16) : raw;
             OsmReader.newSecureParser().parse(in, new DefaultHandler());
-        } catch (SAXException e) {
-            throw new IOException(osm + ": " + e.getMessage(), e);
+        } catch (SAXParseException e) {
+            throw new InputException(osm, e.getLineNumber(), e.getColumnNumber(), "not OSM XML: " + e.getMessage(), e);
+        } catch (SAXException | IOException e) {
+            throw new InputException(osm, 0, 0, "cannot read as OSM XML: " + e.getMessage(), e);
         }
         return (System.nanoTime() - t0) / 1e9;
     }

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
@@ -38,5 +39,14 @@ class BenchCommandTest {
         }
         assertTrue(av.path("p50_us").asDouble() <= av.path("p99_us").asDouble(), av.toString());
         assertEquals(1, f.path("variants").size(), "only the variant asked for");
+    }
+
+    @Test
+    void aMapThatIsNotXmlIsBadInputNotAnInternalError(@TempDir Path tmp) throws Exception {
+        Path map = Files.writeString(tmp.resolve("cut.osm"), "<osm><node id=\"1\" lat=\"1\" lon=\"1\">");
+        CliRun run = CliRun.of("bench", "--osm", map.toString(), "--trip", DIR + "track.csv", "--load-runs", "1");
+        assertEquals(ExitCodes.BAD_INPUT, run.exitCode(), run.err());
+        assertTrue(run.err().startsWith("stp-iwc: " + map + ":"), run.err());
+        assertEquals(1, run.err().lines().count(), run.err());
     }
 }
