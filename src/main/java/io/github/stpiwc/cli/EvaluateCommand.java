@@ -163,6 +163,14 @@ final class EvaluateCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "%s (%d tracks, %d judged points):%n", reports.size() > 1 ? "Pooled" : "Track "
                 + reports.get(0).track(), reports.size(), judged);
         out.print(ReportFormats.table(report.pooled(), reports.size() > 1 ? medians : null));
+        for (Map.Entry<String, VariantScore> e : report.pooled().entrySet()) {
+            if (e.getValue().trueRouteM() > 0) {
+                out.printf(Locale.ROOT, "%s route mismatch (Newson and Krumm): %.2f %% pooled, %.2f %% median over "
+                                + "tracks; %.1f of %.1f km of true route%n", e.getKey(), e.getValue().routeMismatchPct(),
+                        report.medianRouteMismatchPct(e.getKey()), e.getValue().routeErrorM() / 1000,
+                        e.getValue().trueRouteM() / 1000);
+            }
+        }
         if (json != null) {
             AtomicFile.write(json, p -> ReportFormats.writeJson(p, report));
         }

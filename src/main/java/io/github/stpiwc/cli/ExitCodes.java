@@ -13,8 +13,10 @@ public final class ExitCodes {
     public static final int BAD_INPUT = 3;
     /** The output cannot be written. */
     public static final int OUTPUT = 4;
-    /** The trip has fewer than three points: nothing to match. */
+    /** The trip has fewer points than its strategies need: nothing to match. */
     public static final int NOTHING_TO_MATCH = 5;
+    /** The run was made and its outputs written, but no strategy matched a single point (OSRM's NoMatch). */
+    public static final int NO_MATCH = 6;
 
     private ExitCodes() {
     }

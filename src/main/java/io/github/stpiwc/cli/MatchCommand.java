@@ -5,8 +5,10 @@ import io.github.stpiwc.gpx.GpxWriter;
 import io.github.stpiwc.gpx.MatchesCsv;
 import io.github.stpiwc.gpx.OutputDirectory;
 import io.github.stpiwc.gpx.OutputException;
+import io.github.stpiwc.gpx.RouteFiles;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.Route;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.LoadedNetwork;
@@ -19,6 +21,8 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
@@ -26,16 +30,20 @@ import org.locationtech.jts.geom.Envelope;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.ParseResult;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code match}: matches one trip on one map and writes the GPX files and matches.csv. */
 @Command(name = "match", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Match a GPS trip onto the roads of an OSM extract with the STP-IWC variants.",
-            "Writes one GPX file per matched point and variant (yyyy_MM_dd_HH_mm_ss_XX_candidates_number_N.gpx) "
-                + "and the run's table yyyy_MM_dd_HH_mm_ss_matches.csv (also as matches.csv, the latest run's) into the "
-                + "output folder, all or nothing, and one summary line per variant.",
-            "With neither --osm nor --trip it runs on the sample bundled in data/."})
+            "Writes, all or nothing, one folder per run, OUT/yyyy_MM_dd_HH_mm_ss/ (OUT/latest links to the latest): "
+                + "one GPX file per matched point and variant (yyyy_MM_dd_HH_mm_ss_XX_candidates_number_N.gpx), "
+                + "matches.csv (every point, with its snapped position), and the route: route.csv, route.geojson "
+                + "and XX_route.gpx for TP, XX_snapped.gpx for the variants without a path. One summary line per "
+                + "variant. Exit code 6 when no point matched.",
+            "With neither --osm nor --trip it runs on the sample bundled in data/; give both or neither."})
 final class MatchCommand implements Callable<Integer> {
 
     static final Path SAMPLE_OSM = Path.of("data", "kubicka", "00000051", "map.osm");
@@ -71,6 +79,11 @@ final class MatchCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         PrintWriter stdout = spec.commandLine().getOut();
+        ParseResult given = spec.commandLine().getParseResult();
+        if (given.hasMatchedOption("--osm") != given.hasMatchedOption("--trip")) {
+            throw new ParameterException(spec.commandLine(), "give both --osm and --trip, or neither to match the "
+                    + "bundled sample (" + SAMPLE_OSM + ", " + SAMPLE_TRIP + ")");
+        }
         var options = matching.matchOptions();
         var variants = matching.variantSet();
         var tripOptions = matching.tripOptions();
@@ -92,10 +105,9 @@ final class MatchCommand implements Callable<Integer> {
                     }
                 }
             }
-            // the run's own table, never replaced, and matches.csv, the table of the latest run
-            Path runTable = dir.stage(dir.stamp() + "_matches.csv");
-            MatchesCsv.write(runTable, results.values());
-            Files.copy(runTable, dir.stage("matches.csv"));
+            MatchesCsv.write(dir.stage("matches.csv"), results.values());
+            List<String> written = new ArrayList<>(List.of("matches.csv"));
+            written.addAll(writeRoutes(dir, results, network));
             dir.commit();
             OsmLoadReport load = loaded.report();
             stdout.printf(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways kept, %d cut at "
@@ -104,31 +116,63 @@ final class MatchCommand implements Callable<Integer> {
             stdout.printf(Locale.ROOT, "trip %s: %d points%s%n", trip, t.size(),
                     t.skippedRows() > 0 ? ", " + t.skippedRows() + " bad rows skipped" : "");
             for (MatchResult r : results.values()) {
-                stdout.println(summaryLine(r));
+                stdout.println(summaryLine(r, network));
             }
-            stdout.printf(Locale.ROOT, "wrote %d GPX files, %s_matches.csv and matches.csv to %s (run %s)%n", files,
-                    dir.stamp(), out, dir.stamp());
-            warnIfNowhereNear(spec.commandLine().getErr(), results, t, network);
+            stdout.printf(Locale.ROOT, "wrote %s%s to %s (the latest run is also %s)%n",
+                    files > 0 ? files + " GPX files, " : "", String.join(", ", written), dir.runFolder(),
+                    out.resolve(OutputDirectory.LATEST));
+            boolean anyMatched = results.values().stream().anyMatch(r -> r.matched() > 0);
+            if (!anyMatched) {
+                warnNoMatch(spec.commandLine().getErr(), t, network);
+            }
             if (html != null) {
                 writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), network, t, results, null));
             }
-            return ExitCodes.OK;
+            return anyMatched ? ExitCodes.OK : ExitCodes.NO_MATCH;
         } catch (IOException e) {
             throw new OutputException(out + ": cannot write (" + e.getMessage() + ")");
         }
     }
 
     /**
-     * When no variant matched a single point and the trip lies wholly outside the map's roads, says
-     * so on stderr: the run is not wrong, but the map is most likely not the trip's.
+     * Writes the route files: for the strategies with a path {@code route.csv}, {@code route.geojson}
+     * and {@code <variant>_route.gpx}; for the others {@code <variant>_snapped.gpx}.
+     *
+     * @return the names written
      */
-    private void warnIfNowhereNear(PrintWriter err, Map<Strategy, MatchResult> results, Trajectory t,
-                                   RoadNetwork network) {
+    private static List<String> writeRoutes(OutputDirectory dir, Map<Strategy, MatchResult> results,
+                                            RoadNetwork network) throws IOException {
+        List<String> names = new ArrayList<>();
+        List<Route> routes = new ArrayList<>();
+        List<MatchResult> withRoute = new ArrayList<>();
         for (MatchResult r : results.values()) {
-            if (r.matched() > 0) {
-                return;
+            if (Route.hasRoute(r)) {
+                Route route = Route.of(r);
+                routes.add(route);
+                withRoute.add(r);
+                String name = r.strategy().code() + "_route.gpx";
+                RouteFiles.writeGpx(dir.stage(name), route, r, network);
+                names.add(name);
+            } else {
+                String name = r.strategy().code() + "_snapped.gpx";
+                RouteFiles.writeGpx(dir.stage(name), null, r, network);
+                names.add(name);
             }
         }
+        if (!routes.isEmpty()) {
+            RouteFiles.writeCsv(dir.stage("route.csv"), routes, network);
+            RouteFiles.writeGeoJson(dir.stage("route.geojson"), routes, withRoute, network);
+            names.add(0, "route.geojson");
+            names.add(0, "route.csv");
+        }
+        return names;
+    }
+
+    /**
+     * Says on stderr that no strategy matched a single point, and when the trip lies wholly outside
+     * the map's roads, both extents: the map is then most likely not the trip's.
+     */
+    private void warnNoMatch(PrintWriter err, Trajectory t, RoadNetwork network) {
         Envelope tripBox = t.extent();
         Envelope roadBox = network.extent();
         if (!tripBox.intersects(roadBox)) {
@@ -136,8 +180,11 @@ final class MatchCommand implements Callable<Integer> {
                             + "outside the roads of map %s (lat %.4f..%.4f, lon %.4f..%.4f): is it this trip's map?%n",
                     trip, tripBox.getMinY(), tripBox.getMaxY(), tripBox.getMinX(), tripBox.getMaxX(), osm,
                     roadBox.getMinY(), roadBox.getMaxY(), roadBox.getMinX(), roadBox.getMaxX());
-            err.flush();
+        } else {
+            err.printf(Locale.ROOT, "stp-iwc: warning: no point of trip %s matched a road of map %s (exit code %d)%n",
+                    trip, osm, ExitCodes.NO_MATCH);
         }
+        err.flush();
     }
 
     /** Writes an HTML report and says where, how large and how long it took. */
@@ -154,8 +201,11 @@ final class MatchCommand implements Callable<Integer> {
         stdout.printf(Locale.ROOT, "wrote the HTML report %s (%.1f MB in %.0f ms)%n", file, bytes / 1e6, nanos / 1e6);
     }
 
-    /** One line per variant: points asked, matched, unmatched (and why), TP's restarts, matching time. */
-    static String summaryLine(MatchResult r) {
+    /**
+     * One line per variant: points asked, matched, unmatched (and why), TP's restarts and route,
+     * matching time.
+     */
+    static String summaryLine(MatchResult r, RoadNetwork network) {
         int asked = r.points().size();
         int matched = r.matched();
         StringBuilder sb = new StringBuilder(String.format(Locale.ROOT, "%-4s %d points, %d matched, %d unmatched",
@@ -166,6 +216,9 @@ final class MatchCommand implements Callable<Integer> {
         }
         if (r.strategy().followsPath()) {
             sb.append(String.format(Locale.ROOT, ", %d restart%s", r.restarts(), r.restarts() == 1 ? "" : "s"));
+            Route route = Route.of(r);
+            sb.append(String.format(Locale.ROOT, ", route %.2f km in %d part%s", route.lengthM(network) / 1000,
+                    route.parts().size(), route.parts().size() == 1 ? "" : "s"));
         }
         sb.append(String.format(Locale.ROOT, ", %.1f ms", r.totalNanos() / 1e6));
         return sb.toString();

@@ -57,6 +57,20 @@ public record DatasetReport(List<TrackReport> tracks) {
         return values.length % 2 == 1 ? values[mid] : (values[mid - 1] + values[mid]) / 2;
     }
 
+    /**
+     * The median over tracks of a matcher's route mismatch fraction [%]; NaN when it has no route.
+     */
+    public double medianRouteMismatchPct(String matcher) {
+        double[] values = tracks.stream().map(t -> t.scores().get(matcher))
+                .filter(s -> s != null && s.trueRouteM() > 0).mapToDouble(VariantScore::routeMismatchPct).sorted()
+                .toArray();
+        if (values.length == 0) {
+            return Double.NaN;
+        }
+        int mid = values.length / 2;
+        return values.length % 2 == 1 ? values[mid] : (values[mid - 1] + values[mid]) / 2;
+    }
+
     /** All judged points of all tracks. */
     public List<PointScore> points() {
         List<PointScore> out = new ArrayList<>();

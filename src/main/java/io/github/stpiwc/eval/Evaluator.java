@@ -51,7 +51,9 @@ public final class Evaluator {
         Map<String, VariantScore> scores = new LinkedHashMap<>();
         List<PointScore> points = new ArrayList<>();
         for (MatchResult r : results.values()) {
-            scores.put(r.strategy().code(), score(track, r.strategy().code(), judge, nearestTrue, r.points(), points));
+            VariantScore s = score(track, r.strategy().code(), judge, nearestTrue, r.points(), points);
+            RouteJudge.Mismatch m = judge.routeMismatch(r.points(), nearestTrue);
+            scores.put(r.strategy().code(), m == null ? s : s.withRoute(m));
         }
         return new TrackReport(track, scores, points);
     }

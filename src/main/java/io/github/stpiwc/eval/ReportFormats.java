@@ -28,21 +28,22 @@ public final class ReportFormats {
      */
     public static String table(Map<String, VariantScore> rows, Map<String, Double> medianGoodness) {
         StringBuilder sb = new StringBuilder();
-        sb.append(String.format(Locale.ROOT, "| %-8s | %8s | %9s | %5s | %10s | %11s |%s %6s | %8s | %9s | %7s | %7s |%n",
+        sb.append(String.format(Locale.ROOT, "| %-8s | %8s | %9s | %5s | %10s | %11s |%s %6s | %8s | %9s | %7s | %7s | %16s |%n",
                 "version", "position", "direction", "wrong", "goodness %", "direction %",
                 medianGoodness == null ? "" : " median goodness % |", "judged", "unjudged", "unmatched",
-                "p50 us", "p99 us"));
-        sb.append(String.format(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s%s|%s|%s|%s|%s|%n", "-".repeat(10), "-".repeat(10),
+                "p50 us", "p99 us", "route mismatch %"));
+        sb.append(String.format(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s%s|%s|%s|%s|%s|%s|%n", "-".repeat(10), "-".repeat(10),
                 "-".repeat(11), "-".repeat(7), "-".repeat(12), "-".repeat(13),
                 medianGoodness == null ? "" : "-".repeat(19) + "|", "-".repeat(8), "-".repeat(10), "-".repeat(11),
-                "-".repeat(9), "-".repeat(9)));
+                "-".repeat(9), "-".repeat(9), "-".repeat(18)));
         for (Map.Entry<String, VariantScore> e : rows.entrySet()) {
             VariantScore s = e.getValue();
             String median = medianGoodness == null ? ""
                     : String.format(Locale.ROOT, " %17.2f |", medianGoodness.get(e.getKey()));
-            sb.append(String.format(Locale.ROOT, "| %-8s | %8d | %9d | %5d | %10.2f | %11.2f |%s %6d | %8d | %9d | %7.1f | %7.1f |%n",
+            sb.append(String.format(Locale.ROOT, "| %-8s | %8d | %9d | %5d | %10.2f | %11.2f |%s %6d | %8d | %9d | %7.1f | %7.1f | %16s |%n",
                     e.getKey(), s.position(), s.direction(), s.wrong(), s.goodnessPct(), s.directionPct(), median,
-                    s.judged(), s.unjudged(), s.unmatched(), s.p50Us(), s.p99Us()));
+                    s.judged(), s.unjudged(), s.unmatched(), s.p50Us(), s.p99Us(),
+                    s.trueRouteM() > 0 ? String.format(Locale.ROOT, "%.2f", s.routeMismatchPct()) : "-"));
         }
         return sb.toString();
     }
@@ -93,6 +94,7 @@ public final class ReportFormats {
                 g.writeObjectFieldStart(e.getKey());
                 fields(g, e.getValue());
                 number(g, "median_goodness_pct", report.medianGoodnessPct(e.getKey()));
+                number(g, "median_route_mismatch_pct", report.medianRouteMismatchPct(e.getKey()));
                 g.writeEndObject();
             }
             g.writeEndObject();
@@ -111,6 +113,7 @@ public final class ReportFormats {
         number(g, "direction_pct", s.directionPct());
         number(g, "p50_us", s.p50Us());
         number(g, "p99_us", s.p99Us());
+        number(g, "route_mismatch_pct", s.routeMismatchPct());
     }
 
     private static void number(JsonGenerator g, String name, double v) throws IOException {

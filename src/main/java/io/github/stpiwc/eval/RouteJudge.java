@@ -3,6 +3,7 @@ package io.github.stpiwc.eval;
 import io.github.stpiwc.InputException;
 import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.geo.Planar;
+import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNode;
@@ -10,6 +11,7 @@ import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
 import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -29,7 +31,11 @@ public final class RouteJudge {
     /** Largest undirected bearing difference that still scores 1 [deg]. */
     public static final double DIRECTION_TOLERANCE_DEG = 30.0;
 
+    private final RoadNetwork network;
     private final Set<GroundTruth.NodePair> truePairs;
+    /** The true segments found in the network, in route order, and their lengths [m]. */
+    private final List<GroundTruth.NodePair> resolvedPairs = new ArrayList<>();
+    private final List<Double> resolvedLengthM = new ArrayList<>();
     private final double[] lat1;
     private final double[] lon1;
     private final double[] lat2;
@@ -39,6 +45,7 @@ public final class RouteJudge {
      * @throws InputException when no segment of the route has both nodes in the network
      */
     public RouteJudge(GroundTruth truth, RoadNetwork network) {
+        this.network = network;
         Map<Long, RoadNode> byId = new HashMap<>();
         for (RoadNode n : network.nodes()) {
             byId.put(n.osmId(), n);
@@ -50,6 +57,8 @@ public final class RouteJudge {
             RoadNode b = byId.get(s.toNodeId());
             if (a != null && b != null) {
                 resolved.add(new double[] {a.latDeg(), a.lonDeg(), b.latDeg(), b.lonDeg()});
+                resolvedPairs.add(GroundTruth.NodePair.of(a.osmId(), b.osmId()));
+                resolvedLengthM.add(LocalFrame.distanceM(a.latDeg(), a.lonDeg(), b.latDeg(), b.lonDeg()));
             }
         }
         if (resolved.isEmpty()) {
@@ -97,6 +106,87 @@ public final class RouteJudge {
             out[f.index()] = f.index() < Evaluator.FIRST_JUDGED_INDEX ? -1 : nearestTrueSegment(f);
         }
         return out;
+    }
+
+    /**
+     * A route's mismatch with the true route, after Newson and Krumm.
+     *
+     * @param errorM     d− + d+: route driven off the true route, plus true route not driven [m]
+     * @param trueRouteM d0: the true route's length [m]
+     */
+    public record Mismatch(double errorM, double trueRouteM) {
+    }
+
+    /**
+     * The mismatch of the route a strategy's matches drove ({@link MatchedPoint#leg()}) with the true
+     * route, both taken between the first and the last judged point: the true route from the true
+     * segment nearest the first to the one nearest the last; the matched route from the first's
+     * segment along every leg up to the last's. Each driven segment off the true route counts as
+     * often as it is driven; each true segment no leg drives counts once. Null when the matches
+     * carry no route or no point is judged.
+     *
+     * @param nearestTrue {@link #nearestTrueSegments} of the trip
+     */
+    public Mismatch routeMismatch(List<MatchedPoint> points, int[] nearestTrue) {
+        int first = -1;
+        int last = -1;
+        for (MatchedPoint p : points) {
+            int i = p.fix().index();
+            if (nearestTrue[i] >= 0) {
+                first = first < 0 ? i : first;
+                last = i;
+            }
+        }
+        if (first < 0) {
+            return null;
+        }
+        int from = Math.min(nearestTrue[first], nearestTrue[last]);
+        int to = Math.max(nearestTrue[first], nearestTrue[last]);
+        Set<GroundTruth.NodePair> window = new HashSet<>(resolvedPairs.subList(from, to + 1));
+        Set<GroundTruth.NodePair> driven = new HashSet<>();
+        double offRoute = 0;
+        boolean any = false;
+        boolean started = false;
+        for (MatchedPoint p : points) {
+            int i = p.fix().index();
+            if (i < first || i > last || !p.isMatched() || p.leg() == null) {
+                continue;
+            }
+            any = true;
+            List<RoadEdge> entered = new ArrayList<>();
+            if (!started) {
+                entered.add(p.segment());
+                started = true;
+            } else {
+                for (int k = 0; k < p.leg().size(); k++) {
+                    entered.add(network.edges().get(p.leg().segment(k)));
+                }
+            }
+            for (RoadEdge e : entered) {
+                GroundTruth.NodePair pair = GroundTruth.NodePair.of(e.first().osmId(), e.second().osmId());
+                driven.add(pair);
+                if (!window.contains(pair)) {
+                    offRoute += LocalFrame.distanceM(e.first().latDeg(), e.first().lonDeg(), e.second().latDeg(),
+                            e.second().lonDeg());
+                }
+            }
+        }
+        if (!any) {
+            return null;
+        }
+        double trueRoute = 0;
+        double notDriven = 0;
+        Set<GroundTruth.NodePair> counted = new HashSet<>();
+        for (int k = from; k <= to; k++) {
+            GroundTruth.NodePair pair = resolvedPairs.get(k);
+            if (counted.add(pair)) {
+                trueRoute += resolvedLengthM.get(k);
+                if (!driven.contains(pair)) {
+                    notDriven += resolvedLengthM.get(k);
+                }
+            }
+        }
+        return new Mismatch(offRoute + notDriven, trueRoute);
     }
 
     /** Whether a segment, as an unordered node pair, is on the true route. */

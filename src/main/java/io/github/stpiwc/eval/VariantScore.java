@@ -13,9 +13,33 @@ import java.util.Arrays;
  * @param direction judged points scoring 1, "candidates include direction"
  * @param wrong     judged points scoring -1, "wrong candidate"
  * @param nanos     matching time of every point asked, sorted ascending [ns]
+ * @param routeErrorM for a matcher with a route: the length of its route not on the true route plus
+ *                  that of the true route it does not cover, between the first and the last judged
+ *                  point (Newson and Krumm's d− + d+) [m]; 0 without a route
+ * @param trueRouteM the length of the true route between those points (d0) [m]; 0 without a route
  */
 public record VariantScore(int judged, int unjudged, int unmatched, int position, int direction, int wrong,
-                           long[] nanos) {
+                           long[] nanos, double routeErrorM, double trueRouteM) {
+
+    /** The same counts, without a route. */
+    public VariantScore(int judged, int unjudged, int unmatched, int position, int direction, int wrong,
+                        long[] nanos) {
+        this(judged, unjudged, unmatched, position, direction, wrong, nanos, 0, 0);
+    }
+
+    /** The same row with the route mismatch of the matcher's route. */
+    public VariantScore withRoute(RouteJudge.Mismatch m) {
+        return new VariantScore(judged, unjudged, unmatched, position, direction, wrong, nanos, m.errorM(),
+                m.trueRouteM());
+    }
+
+    /**
+     * Newson and Krumm's route mismatch fraction (d− + d+) / d0 [%]; NaN for a matcher without a
+     * route.
+     */
+    public double routeMismatchPct() {
+        return trueRouteM > 0 ? 100.0 * routeErrorM / trueRouteM : Double.NaN;
+    }
 
     /** "Goodness percentage": the share of judged points on the true route [%]. */
     public double goodnessPct() {
@@ -51,7 +75,8 @@ public record VariantScore(int judged, int unjudged, int unmatched, int position
         System.arraycopy(o.nanos, 0, merged, nanos.length, o.nanos.length);
         Arrays.sort(merged);
         return new VariantScore(judged + o.judged, unjudged + o.unjudged, unmatched + o.unmatched,
-                position + o.position, direction + o.direction, wrong + o.wrong, merged);
+                position + o.position, direction + o.direction, wrong + o.wrong, merged, routeErrorM + o.routeErrorM,
+                trueRouteM + o.trueRouteM);
     }
 
     /** An empty row, the start of a pool. */

@@ -2,6 +2,7 @@ package io.github.stpiwc.gpx;
 
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.SnappedPosition;
 import java.io.IOException;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
@@ -24,7 +25,7 @@ public final class MatchesCsv {
     /** The columns, in order: the one definition the writer and every reader of the table use. */
     public enum Column {
         INDEX, TIMESTAMP, LAT, LON, VARIANT, CANDIDATES, WAY_ID, SEGMENT_INDEX, SOURCE_NODE, TARGET_NODE, WEIGHT,
-        D_M, A_RAD, B_RAD, W_D, STATUS;
+        D_M, A_RAD, B_RAD, W_D, STATUS, SNAP_LAT, SNAP_LON, OFFSET_M, NAME, HIGHWAY;
 
         /** The name in the header. */
         public String header() {
@@ -60,13 +61,17 @@ public final class MatchesCsv {
             for (MatchResult r : results) {
                 for (MatchedPoint p : r.points()) {
                     boolean m = p.isMatched();
+                    SnappedPosition s = SnappedPosition.of(p);
                     out.printRecord(p.fix().index(), DateTimeFormatter.ISO_INSTANT.format(p.fix().time()),
                             GpxWriter.coordinate(p.fix().latDeg()), GpxWriter.coordinate(p.fix().lonDeg()),
                             p.strategy().code(), p.candidates(),
                             m ? p.segment().wayId() : "", m ? p.segment().segmentIndex() : "",
                             m ? p.source().osmId() : "", m ? p.target().osmId() : "",
                             number(p.score()), number(p.distanceM()), number(p.aRad()), number(p.bRad()),
-                            number(p.distanceWeight()), p.status().name().toLowerCase(Locale.ROOT));
+                            number(p.distanceWeight()), p.status().name().toLowerCase(Locale.ROOT),
+                            m ? RouteFiles.snapped(s.latDeg()) : "", m ? RouteFiles.snapped(s.lonDeg()) : "",
+                            m ? String.format(Locale.ROOT, "%.3f", s.offsetM()) : "", m ? p.segment().name() : "",
+                            m ? p.segment().highway() : "");
                 }
             }
         }

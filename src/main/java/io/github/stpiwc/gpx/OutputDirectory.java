@@ -21,12 +21,14 @@ import java.util.List;
 import java.util.stream.Stream;
 
 /**
- * An output folder written all or nothing: files go to a staging folder inside it and are moved
- * into place only by {@link #commit()}, so a run that fails halfway leaves no half-written file.
- * Each run claims its own start-time stamp (the thesis's {@code yyyy_MM_dd_HH_mm_ss} prefix): a run
- * that starts in a second another run already claimed takes the next free second, so two runs
- * never overwrite each other's GPX files. A staging folder left by a run that was killed before it
- * could clean up (its owner process is gone) is removed by the next run in the same folder.
+ * An output folder that holds one folder per run, each written all or nothing: a run's files go to
+ * a hidden staging folder and {@link #commit()} renames it, in one atomic move, to the run's folder
+ * {@code <stamp>/}, so a run that fails halfway leaves nothing half-written. Each run claims its own
+ * start-time stamp (the thesis's {@code yyyy_MM_dd_HH_mm_ss}): a run that starts in a second another
+ * run already claimed takes the next free second. After a commit, the link {@code latest} points to
+ * the run's folder (or, where the file system has no symbolic links, {@code latest.txt} names it). A
+ * staging folder left by a run that was killed before it could clean up (its owner process is gone)
+ * is removed by the next run in the same folder.
  */
 public final class OutputDirectory implements AutoCloseable {
 
@@ -34,13 +36,14 @@ public final class OutputDirectory implements AutoCloseable {
     private static final String STAGING_PREFIX = ".staging-";
     /** In each staging folder: the pid and start time of the process that owns it. */
     private static final String OWNER = ".owner";
+    /** The link to the latest run's folder. */
+    public static final String LATEST = "latest";
     /** A staging folder without an owner file is taken as abandoned only when this old. */
     private static final Duration UNOWNED_GRACE = Duration.ofHours(1);
 
     private final Path dir;
     private final Path staging;
     private final String stamp;
-    private final List<Path> staged = new ArrayList<>();
     private boolean done;
 
     private OutputDirectory(Path dir, Path staging, String stamp) {
@@ -145,6 +148,10 @@ public final class OutputDirectory implements AutoCloseable {
     }
 
     private static boolean stampInUse(Path dir, String stamp) {
+        if (Files.exists(dir.resolve(stamp), LinkOption.NOFOLLOW_LINKS)) {
+            return true;
+        }
+        // the files of a run written before runs had their own folders
         try (DirectoryStream<Path> s = Files.newDirectoryStream(dir, stamp + "_*")) {
             return s.iterator().hasNext();
         } catch (IOException e) {
@@ -175,43 +182,69 @@ public final class OutputDirectory implements AutoCloseable {
         return dir;
     }
 
-    /** Where to write a file that {@link #commit()} will move to {@code dir/name}. */
+    /** The folder {@link #commit()} makes of this run: {@code dir/<stamp>}. */
+    public Path runFolder() {
+        return dir.resolve(stamp);
+    }
+
+    /**
+     * Where to write a file that {@link #commit()} will put at {@code dir/<stamp>/name}; {@code name}
+     * may name a subfolder ({@code trip/file}), which is created.
+     */
     public Path stage(String name) {
         if (done) {
             throw new IllegalStateException("already committed or aborted");
         }
-        Path p = staging.resolve(name);
-        staged.add(p);
+        Path p = staging.resolve(name).normalize();
+        if (!p.startsWith(staging) || p.equals(staging)) {
+            throw new IllegalArgumentException("not a file name inside the run: " + name);
+        }
+        try {
+            Files.createDirectories(p.getParent());
+        } catch (IOException e) {
+            throw new OutputException(dir + ": cannot write in the output folder (" + reason(e) + ")");
+        }
         return p;
     }
 
     /**
-     * Moves every staged file into place and removes the staging folder. When a move fails, the
-     * files already moved are taken back, so the folder holds all of the run's files or none.
+     * Renames the staging folder to the run's folder, in one atomic move, and points {@code latest}
+     * at it: the output folder holds all of the run's files or none of them.
      */
     public void commit() {
         if (done) {
             throw new IllegalStateException("already committed or aborted");
         }
-        List<Path> moved = new ArrayList<>();
         try {
-            for (Path p : staged) {
-                Path target = dir.resolve(p.getFileName());
-                Files.move(p, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-                moved.add(target);
-            }
+            Files.deleteIfExists(staging.resolve(OWNER));
+            Files.move(staging, runFolder(), StandardCopyOption.ATOMIC_MOVE);
         } catch (IOException e) {
-            for (Path target : moved) {
-                try {
-                    Files.move(target, staging.resolve(target.getFileName()), StandardCopyOption.ATOMIC_MOVE);
-                } catch (IOException ignored) {
-                    // the staging folder is ours; close() removes what is in it
-                }
-            }
             throw new OutputException(dir + ": cannot move the output into place (" + reason(e) + ")");
         }
         done = true;
-        deleteQuietly(staging);
+        pointLatestAtThisRun();
+    }
+
+    /**
+     * Points {@code dir/latest} at this run's folder, replacing the link in one move; where links
+     * cannot be made, writes the stamp to {@code dir/latest.txt} instead. The run's own folder is
+     * already in place either way.
+     */
+    private void pointLatestAtThisRun() {
+        Path link = dir.resolve(LATEST);
+        Path fresh = dir.resolve(STAGING_PREFIX + stamp + "-latest");
+        try {
+            Files.deleteIfExists(fresh);
+            Files.createSymbolicLink(fresh, Path.of(stamp));
+            Files.move(fresh, link, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        } catch (IOException | UnsupportedOperationException e) {
+            deleteQuietly(fresh);
+            try {
+                AtomicFile.write(dir.resolve(LATEST + ".txt"), p -> Files.writeString(p, stamp + "\n"));
+            } catch (RuntimeException ignored) {
+                // the run is in place; only the pointer to it is missing, and its stamp was printed
+            }
+        }
     }
 
     /** Removes the staging folder and everything in it, unless committed. */

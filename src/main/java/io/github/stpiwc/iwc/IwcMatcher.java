@@ -76,7 +76,7 @@ public final class IwcMatcher implements Matcher {
         boolean wayOrder = g.travelsInWayOrder(i);
         return List.of(new MatchedPoint(fix, j, strategy, MatchStatus.MATCHED, g.size(), e,
                 wayOrder ? e.first() : e.second(), wayOrder ? e.second() : e.first(),
-                c.score(), g.distanceM(i), g.a(i), g.b(i), c.distanceWeight(), 0));
+                c.score(), g.distanceM(i), g.a(i), g.b(i), c.distanceWeight(), 0, null));
     }
 
     /** Every fix was matched as it came: nothing waits. */

@@ -24,10 +24,13 @@ import io.github.stpiwc.trajectory.GpsFix;
  * @param bRad          b of the chosen segment [rad]; {@code NaN} when undefined
  * @param distanceWeight w_d used; {@code NaN} when no weighting took place
  * @param nanos         time spent matching the point, loading excluded [ns]; set by {@link MatchLoop}
+ * @param leg           the road driven from the previous match to this one, for a strategy with a
+ *                      path (TP); {@code null} otherwise and when not matched
  */
 public record MatchedPoint(GpsFix fix, int windowCounter, Strategy strategy, MatchStatus status, int candidates,
                            RoadEdge segment, RoadNode source, RoadNode target, double score, double distanceM,
-                           double aRad, double bRad, double distanceWeight, long nanos) implements SegmentChoice {
+                           double aRad, double bRad, double distanceWeight, long nanos, RouteLeg leg)
+        implements SegmentChoice {
 
     /** The window counter of a point that no STP window step matched. */
     public static final int NO_WINDOW = -1;
@@ -44,12 +47,12 @@ public record MatchedPoint(GpsFix fix, int windowCounter, Strategy strategy, Mat
     /** A point that could not be matched. */
     public static MatchedPoint unmatched(GpsFix fix, int windowCounter, Strategy strategy, MatchStatus status) {
         return new MatchedPoint(fix, windowCounter, strategy, status, 0, null, null, null, Double.NaN, Double.NaN,
-                Double.NaN, Double.NaN, Double.NaN, 0);
+                Double.NaN, Double.NaN, Double.NaN, 0, null);
     }
 
     /** The same point, with the time spent on it [ns]. */
     public MatchedPoint withNanos(long n) {
         return new MatchedPoint(fix, windowCounter, strategy, status, candidates, segment, source, target, score,
-                distanceM, aRad, bRad, distanceWeight, n);
+                distanceM, aRad, bRad, distanceWeight, n, leg);
     }
 }

@@ -37,7 +37,7 @@ public final class NearestRoadMatcher implements Matcher {
         double d = RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()), fix.latDeg(),
                 fix.lonDeg(), e);
         return List.of(new MatchedPoint(fix, MatchedPoint.NO_WINDOW, Strategy.NEAREST, MatchStatus.MATCHED, 1, e,
-                e.first(), e.second(), d, d, Double.NaN, Double.NaN, Double.NaN, 0));
+                e.first(), e.second(), d, d, Double.NaN, Double.NaN, Double.NaN, 0, null));
     }
 
     @Override

@@ -16,9 +16,15 @@ final class RoadRouter {
     private final int[] firstArc;
     private final int[] arcTarget;
     private final double[] arcLengthM;
+    /** The directed segment of each arc: 2·segment index, + 1 against way order. */
+    private final int[] arcSegment;
     private final double[] segmentLengthM;
+    private final int[] segmentFirst;
+    private final int[] segmentSecond;
 
     private final double[] dist;
+    /** The arc by which the last search reached each node; -1 at its source. */
+    private final int[] viaArc;
     private final int[] stamp;
     private int search;
     private int[] heapNode = new int[64];
@@ -29,8 +35,12 @@ final class RoadRouter {
         int nodes = network.nodes().size();
         int segments = network.edges().size();
         segmentLengthM = new double[segments];
+        segmentFirst = new int[segments];
+        segmentSecond = new int[segments];
         int[] outDegree = new int[nodes + 1];
         for (RoadEdge e : network.edges()) {
+            segmentFirst[e.index()] = e.first().index();
+            segmentSecond[e.index()] = e.second().index();
             segmentLengthM[e.index()] = LocalFrame.distanceM(e.first().latDeg(), e.first().lonDeg(),
                     e.second().latDeg(), e.second().lonDeg());
             if (canDrive(e, true)) {
@@ -47,6 +57,7 @@ final class RoadRouter {
         int arcs = firstArc[nodes];
         arcTarget = new int[arcs];
         arcLengthM = new double[arcs];
+        arcSegment = new int[arcs];
         int[] fill = Arrays.copyOf(firstArc, nodes);
         for (RoadEdge e : network.edges()) {
             double len = segmentLengthM[e.index()];
@@ -54,14 +65,17 @@ final class RoadRouter {
                 int a = fill[e.first().index()]++;
                 arcTarget[a] = e.second().index();
                 arcLengthM[a] = len;
+                arcSegment[a] = 2 * e.index();
             }
             if (canDrive(e, false)) {
                 int a = fill[e.second().index()]++;
                 arcTarget[a] = e.first().index();
                 arcLengthM[a] = len;
+                arcSegment[a] = 2 * e.index() + 1;
             }
         }
         dist = new double[nodes];
+        viaArc = new int[nodes];
         stamp = new int[nodes];
     }
 
@@ -90,7 +104,7 @@ final class RoadRouter {
             search = 1;
         }
         heapSize = 0;
-        set(source, 0);
+        set(source, 0, -1);
         push(source, 0);
         while (heapSize > 0) {
             double d = heapKey[0];
@@ -102,7 +116,7 @@ final class RoadRouter {
                 double nd = d + arcLengthM[a];
                 int v = arcTarget[a];
                 if (nd <= boundM && (stamp[v] != search || nd < dist[v])) {
-                    set(v, nd);
+                    set(v, nd, a);
                     push(v, nd);
                 }
             }
@@ -114,9 +128,38 @@ final class RoadRouter {
         return stamp[node] == search ? dist[node] : Double.POSITIVE_INFINITY;
     }
 
-    private void set(int node, double d) {
+    /**
+     * The directed segments (2·index, + 1 against way order) of the shortest path of the last search
+     * from its source to a node, in travel order; null when the node is beyond the search's bound.
+     */
+    int[] pathTo(int node) {
+        if (stamp[node] != search) {
+            return null;
+        }
+        int n = 0;
+        for (int v = node; viaArc[v] >= 0; v = leaves(viaArc[v])) {
+            n++;
+        }
+        int[] path = new int[n];
+        int v = node;
+        for (int i = n - 1; i >= 0; i--) {
+            int a = viaArc[v];
+            path[i] = arcSegment[a];
+            v = leaves(a);
+        }
+        return path;
+    }
+
+    /** The node an arc leaves. */
+    private int leaves(int arc) {
+        int code = arcSegment[arc];
+        return (code & 1) == 0 ? segmentFirst[code >>> 1] : segmentSecond[code >>> 1];
+    }
+
+    private void set(int node, double d, int arc) {
         stamp[node] = search;
         dist[node] = d;
+        viaArc[node] = arc;
     }
 
     private void push(int node, double key) {

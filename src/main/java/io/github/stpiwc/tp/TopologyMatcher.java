@@ -7,13 +7,17 @@ import io.github.stpiwc.matching.MatchStatus;
 import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.Matcher;
 import io.github.stpiwc.matching.MatcherState;
+import io.github.stpiwc.matching.RouteLeg;
 import io.github.stpiwc.matching.Strategy;
+import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.network.RoadNode;
 import io.github.stpiwc.stp.StpParameters;
 import io.github.stpiwc.stp.StpWindow;
 import io.github.stpiwc.trajectory.GpsFix;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 
 /**
@@ -53,6 +57,22 @@ public final class TopologyMatcher implements Matcher {
     private final LastHeading heading = new LastHeading();
     private int received;
     private int restarts;
+    /** Where the last match given out lies, in trip order: the start of the next route leg. */
+    private LastMatch lastMatch;
+
+    /**
+     * A match given out, as the next route leg starts from it.
+     *
+     * @param edge     its segment
+     * @param wayOrder its direction of travel
+     * @param t        its position from the node entered, in [0, 1]
+     * @param fix      its fix
+     */
+    record LastMatch(RoadEdge edge, boolean wayOrder, double t, GpsFix fix) {
+        RoadNode exit() {
+            return wayOrder ? edge.second() : edge.first();
+        }
+    }
 
     /**
      * @param network the road network
@@ -113,7 +133,7 @@ public final class TopologyMatcher implements Matcher {
         if (leader != null && leader.states.length > 0 && stops.follows(leader.fix, fix)) {
             Follower f = new Follower(fix, index);
             if (leader.released) {
-                return List.of(pointOf(leader, nearer(f.fix, leader, null), f.fix));
+                return List.of(pointOf(leader, nearer(f.fix, leader, null), f.fix, false));
             }
             leader.followers.add(f);
             return List.of();
@@ -255,7 +275,7 @@ public final class TopologyMatcher implements Matcher {
             if (!l.followers.isEmpty()) {
                 DirectedCandidate next = nextState();
                 for (Follower f : l.followers) {
-                    out.add(pointOf(l, nearer(f.fix, l, next), f.fix));
+                    out.add(pointOf(l, nearer(f.fix, l, next), f.fix, false));
                 }
                 l.followers.clear();
             }
@@ -280,20 +300,53 @@ public final class TopologyMatcher implements Matcher {
     }
 
     /** The match of a layer's own fix. */
-    private static MatchedPoint pointOf(Layer l, GpsFix fix) {
+    private MatchedPoint pointOf(Layer l, GpsFix fix) {
         if (l.states.length == 0) {
             return MatchedPoint.unmatched(fix, MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.NO_CANDIDATE);
         }
-        return pointOf(l, l.states[l.decided()], fix);
+        return pointOf(l, l.states[l.decided()], fix, l.column.back(l.decided()) < 0);
     }
 
-    /** The match of a fix to a state of layer l (its own, or one a follower takes). */
-    private static MatchedPoint pointOf(Layer l, DirectedCandidate s, GpsFix fix) {
+    /**
+     * The match of a fix to a state of layer l (its own, or one a follower takes), with the road
+     * driven to it from the last match given out.
+     *
+     * @param pathStart whether the state starts a path of the Viterbi decoding
+     */
+    private MatchedPoint pointOf(Layer l, DirectedCandidate s, GpsFix fix, boolean pathStart) {
         double d = fix == l.fix ? s.distanceM() : RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()),
                 fix.latDeg(), fix.lonDeg(), s.edge());
         return new MatchedPoint(fix, MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.MATCHED, l.states.length,
                 s.edge(), s.entry(), s.exit(), l.decided() >= 0 ? l.column.score(l.decided()) : Double.NaN, d,
-                angleOf(s), Double.NaN, Double.NaN, 0);
+                angleOf(s), Double.NaN, Double.NaN, 0, legTo(s, fix, pathStart));
+    }
+
+    /**
+     * The road from the last match given out to state s: the shortest drive within the STP bound of
+     * their two fixes, found by the same router that scored the transitions; a new part of the route
+     * where the path starts, or where two consecutive decisions (which online decoding may take
+     * from different best paths) are not joined within the bound.
+     */
+    private RouteLeg legTo(DirectedCandidate s, GpsFix fix, boolean pathStart) {
+        LastMatch from = lastMatch;
+        lastMatch = new LastMatch(s.edge(), s.wayOrder(), s.t(), fix);
+        int own = RouteLeg.directed(s.edge().index(), s.wayOrder());
+        if (pathStart || from == null) {
+            return new RouteLeg(true, new int[] {own});
+        }
+        if (from.edge() == s.edge()) {
+            // on along the same segment, or a U-turn inside it
+            return new RouteLeg(false, from.wayOrder() == s.wayOrder() ? new int[0] : new int[] {own});
+        }
+        double toExit = (1 - from.t()) * router.lengthM(from.edge());
+        router.searchFrom(from.exit().index(), Math.max(0, reachableM(from.fix(), fix) - toExit));
+        int[] path = router.pathTo(s.entry().index());
+        if (path == null) {
+            return new RouteLeg(true, new int[] {own});
+        }
+        int[] driven = Arrays.copyOf(path, path.length + 1);
+        driven[path.length] = own;
+        return new RouteLeg(false, driven);
     }
 
     /**
@@ -351,8 +404,13 @@ public final class TopologyMatcher implements Matcher {
         return network;
     }
 
+    LastMatch lastMatch() {
+        return lastMatch;
+    }
+
     void restoreFrom(List<Layer> waiting, Layer lastLayer, GpsFix previous, double headingRad, int receivedFixes,
-                     int restartCount) {
+                     int restartCount, LastMatch lastGivenOut) {
+        lastMatch = lastGivenOut;
         pending.clear();
         pending.addAll(waiting);
         last = lastLayer;

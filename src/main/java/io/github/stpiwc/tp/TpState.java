@@ -23,9 +23,15 @@ import java.util.Map;
  * @param headingRad   the heading after it [rad]; NaN while undefined
  * @param received     fixes taken so far
  * @param restarts     times the path was restarted
+ * @param lastEdge     the segment of the last match given out (where the next route leg starts); -1
+ *                     before the first
+ * @param lastWayOrder its direction of travel
+ * @param lastT        its position from the node entered
+ * @param lastFix      its fix; null before the first
  */
 record TpState(LayerState[] layers, int waiting, int last, ColumnState[] columns, GpsFix previousFix,
-               double headingRad, int received, int restarts) implements MatcherState {
+               double headingRad, int received, int restarts, int lastEdge, boolean lastWayOrder, double lastT,
+               GpsFix lastFix) implements MatcherState {
 
     /**
      * One layer: its fix, its states as arrays, its column, and its followers.
@@ -106,7 +112,10 @@ record TpState(LayerState[] layers, int waiting, int last, ColumnState[] columns
             ls[i] = new LayerState(l.fix, l.index, edge, wayOrder, t, d, e, h,
                     l.column == null ? -1 : ids.get(l.column), l.released, ff, fi);
         }
-        return new TpState(ls, waiting, last, cs, m.previousFix(), m.headingRad(), m.received(), m.restarts());
+        TopologyMatcher.LastMatch lm = m.lastMatch();
+        return new TpState(ls, waiting, last, cs, m.previousFix(), m.headingRad(), m.received(), m.restarts(),
+                lm == null ? -1 : lm.edge().index(), lm != null && lm.wayOrder(), lm == null ? 0 : lm.t(),
+                lm == null ? null : lm.fix());
     }
 
     /** Puts this state into a fresh matcher on the same network. */
@@ -139,6 +148,7 @@ record TpState(LayerState[] layers, int waiting, int last, ColumnState[] columns
             restored.add(layer);
         }
         m.restoreFrom(restored.subList(0, waiting), last < 0 ? null : restored.get(last), previousFix, headingRad,
-                received, restarts);
+                received, restarts, lastEdge < 0 ? null
+                        : new TopologyMatcher.LastMatch(edges.get(lastEdge), lastWayOrder, lastT, lastFix));
     }
 }

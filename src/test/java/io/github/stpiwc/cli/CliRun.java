@@ -64,6 +64,11 @@ record CliRun(int exitCode, String out, String err) {
         }
     }
 
+    /** The folder of the latest run in an output folder. */
+    static Path latest(Path out) {
+        return out.resolve("latest");
+    }
+
     /** Files directly in a folder whose names end with {@code suffix}. */
     static List<String> filesIn(Path dir, String suffix) {
         try (Stream<Path> s = Files.list(dir)) {

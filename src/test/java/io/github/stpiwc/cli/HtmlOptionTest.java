@@ -38,7 +38,7 @@ class HtmlOptionTest {
         assertTrue(page.contains("data-layer=\"variant:iwc\""));
         assertFalse(page.contains("data-layer=\"variant:S0\""));
         assertFalse(page.contains("<table id=\"evaluation\">"));
-        assertTrue(Files.exists(dir.resolve("out").resolve("matches.csv")));
+        assertTrue(Files.exists(dir.resolve("out").resolve("latest").resolve("matches.csv")));
         assertTrue(out.toString().contains("wrote the HTML report " + html));
     }
 

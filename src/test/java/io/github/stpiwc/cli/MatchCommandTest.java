@@ -37,9 +37,11 @@ class MatchCommandTest {
         assertEquals("", e.toString());
     }
 
+    /** The per-candidate GPX files of the run (not the route and snapped-fix tracks). */
     private static List<Path> gpxFiles() throws Exception {
-        try (Stream<Path> s = Files.list(out)) {
-            return s.filter(p -> p.toString().endsWith(".gpx")).sorted().toList();
+        try (Stream<Path> s = Files.list(CliRun.latest(out))) {
+            return s.filter(p -> p.toString().endsWith(".gpx") && !p.getFileName().toString().contains("_route.")
+                    && !p.getFileName().toString().contains("_snapped.")).sorted().toList();
         }
     }
 
@@ -56,7 +58,7 @@ class MatchCommandTest {
     @Test
     void writesOneThesisNamedGpxPerMatchedPointAndVariant() throws Exception {
         List<Path> files = gpxFiles();
-        List<String> rows = Files.readAllLines(out.resolve("matches.csv"));
+        List<String> rows = Files.readAllLines(CliRun.latest(out).resolve("matches.csv"));
         long matchedRows = rows.stream().skip(1).filter(r -> r.split(",", -1)[6].length() > 0).count();
         assertEquals(1 + 4 * 359 + 361, rows.size()); // the thesis variants match points 2 .. n-1, TP all
         assertEquals(matchedRows, files.size());
@@ -84,6 +86,9 @@ class MatchCommandTest {
     void leavesNoStagingFolderBehind() throws Exception {
         try (Stream<Path> s = Files.list(out)) {
             assertTrue(s.noneMatch(p -> p.getFileName().toString().startsWith(".")));
+        }
+        try (Stream<Path> s = Files.list(CliRun.latest(out))) {
+            assertTrue(s.noneMatch(p -> p.getFileName().toString().startsWith(".")), "no owner file in the run");
         }
     }
 }

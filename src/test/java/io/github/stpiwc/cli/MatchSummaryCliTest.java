@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.stpiwc.Fixtures;
+import io.github.stpiwc.gpx.MatchesCsv;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -49,10 +50,10 @@ class MatchSummaryCliTest {
     /** Status of each point of variant S0 in matches.csv, by trip index. */
     private Map<Integer, String> statusByIndex() throws IOException {
         Map<Integer, String> status = new TreeMap<>();
-        for (String row : Files.readAllLines(out.resolve("matches.csv")).stream().skip(1).toList()) {
+        for (String row : Files.readAllLines(CliRun.latest(out).resolve("matches.csv")).stream().skip(1).toList()) {
             String[] f = row.split(",", -1);
-            if (f[4].equals("S0")) {
-                status.put(Integer.parseInt(f[0]), f[f.length - 1]);
+            if (f[MatchesCsv.Column.VARIANT.ordinal()].equals("S0")) {
+                status.put(Integer.parseInt(f[0]), f[MatchesCsv.Column.STATUS.ordinal()]);
             }
         }
         return status;
@@ -87,10 +88,10 @@ class MatchSummaryCliTest {
         for (String v : VARIANTS) {
             assertTrue(summaryOf(run, v).contains(" 6 points, 6 matched, 0 unmatched,"), run.out());
         }
-        String table = Files.readString(out.resolve("matches.csv"));
+        String table = Files.readString(CliRun.latest(out).resolve("matches.csv"));
         assertFalse(table.contains("NaN") || table.contains("Infinity"), table);
-        for (String gpx : CliRun.filesIn(out, ".gpx")) {
-            String text = Files.readString(out.resolve(gpx));
+        for (String gpx : CliRun.filesIn(CliRun.latest(out), ".gpx")) {
+            String text = Files.readString(CliRun.latest(out).resolve(gpx));
             assertFalse(text.contains("NaN") || text.contains("Infinity"), gpx + ": " + text);
         }
     }
@@ -114,7 +115,8 @@ class MatchSummaryCliTest {
     void zeroPointsAfterSkippingEveryRowIsNothingToMatch(@TempDir Path dir) throws IOException {
         Path trip = dir.resolve("all_rows_bad.csv");
         Files.writeString(trip, "timestamp,latitude,longitude\nx,1,2\ny,3,4\n");
-        CliRun.of("match", "--trip", trip.toString(), "--out", out.resolve("o").toString(), "--skip-bad-rows")
+        CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", trip.toString(), "--out",
+                        out.resolve("o").toString(), "--skip-bad-rows")
                 .assertFailed(ExitCodes.NOTHING_TO_MATCH, trip, "", "0 points (2 bad rows skipped): nothing to match");
         CliRun.assertNothingIn(out.resolve("o"));
     }
@@ -123,7 +125,8 @@ class MatchSummaryCliTest {
     void aTripOutsideTheMapIsRunButSaidToBeOutsideIt() {
         CliRun run = CliRun.of("match", "--osm", "data/kubicka/00000006/map.osm", "--trip",
                 "data/kubicka/00000051/track.csv", "--variant", "AV", "--no-gpx", "--out", out.toString());
-        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertEquals(ExitCodes.NO_MATCH, run.exitCode(), "no point matched: " + run.err());
+        assertTrue(Files.exists(CliRun.latest(out).resolve("matches.csv")), "the outputs are written all the same");
         assertTrue(summaryOf(run, "AV:").contains("0 matched"), run.out());
         List<String> err = run.err().lines().toList();
         assertEquals(1, err.size(), run.err());

@@ -18,11 +18,14 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The output folder: created when missing, refused early when it cannot be written, never clobbered. */
+/**
+ * The output folder: created when missing, refused early when it cannot be written, one folder per
+ * run, never clobbered, {@code latest} pointing at the latest run.
+ */
 class OutputFolderCliTest {
 
-    private static final Pattern WROTE =
-            Pattern.compile("wrote (\\d+) GPX files, \\S+_matches.csv and matches.csv to .* \\(run (\\S+)\\)");
+    private static final Pattern WROTE = Pattern.compile("wrote (\\d+) GPX files, matches.csv, .* to (\\S+) "
+            + "\\(the latest run is also (\\S+)\\)");
 
     @TempDir
     Path tmp;
@@ -45,31 +48,48 @@ class OutputFolderCliTest {
         return run;
     }
 
-    private record Wrote(int gpxFiles, String stamp) {
+    private record Wrote(int gpxFiles, Path run) {
+        String stamp() {
+            return run.getFileName().toString();
+        }
     }
 
     private static Wrote wrote(CliRun run) {
         assertEquals(ExitCodes.OK, run.exitCode(), run.err());
         Matcher m = WROTE.matcher(run.out());
         assertTrue(m.find(), run.out());
-        return new Wrote(Integer.parseInt(m.group(1)), m.group(2));
+        return new Wrote(Integer.parseInt(m.group(1)), Path.of(m.group(2)));
+    }
+
+    private static Set<String> namesIn(Path dir) throws IOException {
+        try (var s = Files.list(dir)) {
+            return new HashSet<>(s.map(p -> p.getFileName().toString()).toList());
+        }
     }
 
     @Test
-    void missingOutputFolderIsCreated() {
+    void missingOutputFolderIsCreatedAndHoldsOneFolderForTheRun() throws IOException {
         Path out = tmp.resolve("not").resolve("there").resolve("yet");
         Wrote w = wrote(match(out));
-        assertTrue(w.gpxFiles() > 0);
-        assertEquals(w.gpxFiles(), CliRun.filesIn(out, ".gpx").size());
-        assertEquals(List.of(w.stamp() + "_matches.csv", "matches.csv"), CliRun.filesIn(out, ".csv"));
-        assertEquals(List.of(), CliRun.filesIn(out, ".tmp"));
+        assertEquals(out.resolve(w.stamp()), w.run());
+        assertTrue(w.stamp().matches("\\d{4}_\\d{2}_\\d{2}_\\d{2}_\\d{2}_\\d{2}"), w.stamp());
+        assertEquals(Set.of(w.stamp(), "latest"), namesIn(out), "the output folder lists runs, not files");
+        assertEquals(w.gpxFiles() + 4 + 1, CliRun.filesIn(w.run(), ".gpx").size(),
+                "per-candidate files, a snapped-fix track per thesis variant, TP's route");
+        assertEquals(List.of("matches.csv", "route.csv"), CliRun.filesIn(w.run(), ".csv"));
+        assertEquals(List.of("route.geojson"), CliRun.filesIn(w.run(), ".geojson"));
+        assertTrue(CliRun.filesIn(w.run(), ".gpx").stream().filter(n -> n.contains("_candidates_number_")
+                || n.contains("_point_")).allMatch(n -> n.startsWith(w.stamp() + "_")), "thesis file names kept");
+        assertEquals(Files.readString(w.run().resolve("matches.csv")),
+                Files.readString(out.resolve("latest").resolve("matches.csv")));
     }
 
     @Test
     void outputThatIsARegularFileIsRefusedBeforeAnyInputIsRead() throws IOException {
         Path file = Files.writeString(tmp.resolve("a_file"), "keep me");
         // the trip does not exist: were the inputs read first, this would be a bad-input error
-        CliRun.of("match", "--trip", tmp.resolve("missing.csv").toString(), "--out", file.toString())
+        CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", tmp.resolve("missing.csv").toString(),
+                        "--out", file.toString())
                 .assertFailed(ExitCodes.OUTPUT, file, "", "exists and is not a folder");
         assertEquals("keep me", Files.readString(file));
     }
@@ -78,51 +98,34 @@ class OutputFolderCliTest {
     void outputBelowARegularFileIsRefusedBeforeAnyInputIsRead() throws IOException {
         Path file = Files.writeString(tmp.resolve("a_file"), "keep me");
         Path out = file.resolve("sub");
-        CliRun.of("match", "--trip", tmp.resolve("missing.csv").toString(), "--out", out.toString())
+        CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", tmp.resolve("missing.csv").toString(),
+                        "--out", out.toString())
                 .assertFailed(ExitCodes.OUTPUT, out, "", "cannot create the output folder");
         assertEquals("keep me", Files.readString(file));
     }
 
     @Test
-    void failureWhileMovingFilesIntoPlaceLeavesNoneOfTheRunsFiles() throws IOException {
-        Path out = tmp.resolve("out");
-        // a non-empty folder where matches.csv, the last file moved, should go
-        Files.createDirectories(out.resolve("matches.csv"));
-        Files.writeString(out.resolve("matches.csv").resolve("keep.txt"), "keep me");
-        Files.writeString(out.resolve("notes.txt"), "mine");
-        CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", trip.toString(), "--out", out.toString())
-                .assertFailed(ExitCodes.OUTPUT, out, "", "cannot move the output into place");
-        try (var s = Files.list(out)) {
-            assertEquals(Set.of("matches.csv", "notes.txt"), new HashSet<>(s.map(p -> p.getFileName().toString())
-                    .toList()));
-        }
-        assertEquals("keep me", Files.readString(out.resolve("matches.csv").resolve("keep.txt")));
+    void onlyOneOfOsmAndTripIsABadCommandLineNotAMatchOfTheSample() {
+        CliRun osmOnly = CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--out", tmp.toString());
+        assertEquals(ExitCodes.USAGE, osmOnly.exitCode());
+        assertTrue(osmOnly.err().startsWith("stp-iwc: give both --osm and --trip"), osmOnly.err());
+        CliRun tripOnly = CliRun.of("match", "--trip", trip.toString(), "--out", tmp.resolve("o").toString());
+        assertEquals(ExitCodes.USAGE, tripOnly.exitCode());
+        CliRun.assertNothingIn(tmp.resolve("o"));
     }
 
     @Test
-    void twoRunsBackToBackIntoOneFolderBothKeepTheirTablesAndMatchesCsvIsTheLatest() throws IOException {
+    void twoRunsBackToBackIntoOneFolderKeepTheirOwnFoldersAndLatestIsTheSecond() throws IOException {
         Path out = tmp.resolve("out");
         Wrote first = wrote(match(out));
-        String firstTable = Files.readString(out.resolve(first.stamp() + "_matches.csv"));
+        String firstTable = Files.readString(first.run().resolve("matches.csv"));
+        List<String> firstGpx = CliRun.filesIn(first.run(), ".gpx");
         Wrote second = wrote(match(out));
-        assertEquals(firstTable, Files.readString(out.resolve(first.stamp() + "_matches.csv")), "first table kept");
-        assertEquals(Files.readString(out.resolve(second.stamp() + "_matches.csv")),
-                Files.readString(out.resolve("matches.csv")));
-    }
-
-    @Test
-    void twoRunsBackToBackIntoOneFolderBothKeepAllTheirGpxFiles() {
-        Path out = tmp.resolve("out");
-        Wrote first = wrote(match(out));
-        List<String> afterFirst = CliRun.filesIn(out, ".gpx");
-        Wrote second = wrote(match(out));
-        List<String> afterSecond = CliRun.filesIn(out, ".gpx");
-
         assertNotEquals(first.stamp(), second.stamp());
-        assertEquals(first.gpxFiles(), afterFirst.size());
-        assertTrue(afterSecond.containsAll(afterFirst), "the second run overwrote or removed files of the first");
-        assertEquals(first.gpxFiles() + second.gpxFiles(), afterSecond.size());
-        assertTrue(afterFirst.stream().allMatch(n -> n.startsWith(first.stamp() + "_")));
-        assertEquals(second.gpxFiles(), afterSecond.stream().filter(n -> n.startsWith(second.stamp() + "_")).count());
+        assertEquals(Set.of(first.stamp(), second.stamp(), "latest"), namesIn(out));
+        assertEquals(firstTable, Files.readString(first.run().resolve("matches.csv")), "first table kept");
+        assertEquals(firstGpx, CliRun.filesIn(first.run(), ".gpx"), "first run's GPX files kept");
+        assertEquals(out.resolve(second.stamp()).toRealPath(), out.resolve("latest").toRealPath());
+        assertEquals(first.gpxFiles(), second.gpxFiles());
     }
 }

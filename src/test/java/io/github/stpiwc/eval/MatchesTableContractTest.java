@@ -31,7 +31,7 @@ class MatchesTableContractTest {
         RoadNetwork network = new OsmReader(RoadProfile.CAR).read(dir.resolve("map.osm"));
         Trajectory trip = new TripReader(TripOptions.defaults()).read(dir.resolve("track.csv"));
         GroundTruth truth = GroundTruth.read(dir.resolve("ground_truth_route.csv"));
-        Map<String, VariantScore> fromTable = MatchesTableScorer.score(out.resolve("matches.csv"), network, trip, truth);
+        Map<String, VariantScore> fromTable = MatchesTableScorer.score(out.resolve("latest").resolve("matches.csv"), network, trip, truth);
         TrackReport direct = new Evaluator(MatchOptions.defaults()).evaluate("72", network, trip, truth,
                 Strategy.all());
         assertEquals(direct.scores().keySet(), fromTable.keySet());

@@ -37,13 +37,15 @@ public final class Gpx11Schema {
     }
 
     /**
-     * Validates every {@code .gpx} file of a folder and checks it has no number in E notation.
+     * Validates every {@code .gpx} file of a folder and its subfolders (a run's folder, or an output
+     * folder of runs) and checks it has no number in E notation.
      *
      * @return the files checked
      */
     public static List<Path> assertAllValid(Path folder) {
-        try (Stream<Path> s = Files.list(folder)) {
-            List<Path> files = s.filter(p -> p.toString().endsWith(".gpx")).sorted().toList();
+        try (Stream<Path> s = Files.walk(folder)) {
+            List<Path> files = s.filter(p -> p.toString().endsWith(".gpx") && !Files.isSymbolicLink(p.getParent()))
+                    .sorted().toList();
             Validator v = schema().newValidator();
             for (Path f : files) {
                 v.validate(new StreamSource(f.toFile()));

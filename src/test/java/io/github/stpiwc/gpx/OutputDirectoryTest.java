@@ -47,7 +47,11 @@ class OutputDirectoryTest {
             assertNotEquals(first, c.stamp());
             assertNotEquals(b.stamp(), c.stamp());
         }
-        assertEquals(List.of(first + "_S0_candidates_number_0.gpx"), names());
+        assertEquals(List.of(first, "latest"), names());
+        try (Stream<Path> s = Files.list(dir.resolve(first))) {
+            assertEquals(List.of(first + "_S0_candidates_number_0.gpx"),
+                    s.map(p -> p.getFileName().toString()).toList());
+        }
     }
 
     @Test
@@ -61,17 +65,29 @@ class OutputDirectoryTest {
     }
 
     @Test
-    void aFailedCommitTakesBackTheFilesAlreadyMoved() throws IOException {
-        Files.createDirectories(dir.resolve("matches.csv").resolve("occupied"));
+    void aFailedCommitLeavesNoneOfTheRunsFiles() throws IOException {
         OutputDirectory out = OutputDirectory.open(dir, SAME_SECOND);
         Files.writeString(out.stage(out.stamp() + "_S0_candidates_number_0.gpx"), "a");
-        Files.writeString(out.stage(out.stamp() + "_S0_candidates_number_1.gpx"), "b");
-        Files.writeString(out.stage("matches.csv"), "index,");
+        Files.writeString(out.stage("trip-1/matches.csv"), "index,");
+        // something else takes the run's folder before the commit
+        Files.createDirectories(out.runFolder().resolve("occupied"));
         OutputException e = assertThrows(OutputException.class, out::commit);
         assertTrue(e.getMessage().startsWith(dir + ": cannot move the output into place"), e.getMessage());
         out.close();
-        assertEquals(List.of("matches.csv"), names());
-        assertTrue(Files.isDirectory(dir.resolve("matches.csv").resolve("occupied")));
+        assertEquals(List.of(out.stamp()), names(), "no staging folder, no latest link");
+        try (Stream<Path> s = Files.list(out.runFolder())) {
+            assertEquals(List.of("occupied"), s.map(p -> p.getFileName().toString()).toList());
+        }
+    }
+
+    @Test
+    void aStagedNameMayNameASubfolderButNotLeaveTheRun() throws IOException {
+        try (OutputDirectory out = OutputDirectory.open(dir, SAME_SECOND)) {
+            Files.writeString(out.stage("trip-1/matches.csv"), "index,");
+            assertThrows(IllegalArgumentException.class, () -> out.stage("../escaped.csv"));
+            out.commit();
+            assertTrue(Files.isRegularFile(dir.resolve("latest").resolve("trip-1").resolve("matches.csv")));
+        }
     }
 
     @Test
@@ -87,15 +103,20 @@ class OutputDirectoryTest {
         Files.writeString(killed.resolve(".owner"), owner);
         Files.writeString(killed.resolve("2015_01_01_00_00_00_S0_candidates_number_0.gpx"), "<gpx>half");
         // a run still going on, in this very process
+        String live;
+        String nextStamp;
         try (OutputDirectory running = OutputDirectory.open(dir, SAME_SECOND)) {
+            live = running.stamp();
             Files.writeString(running.stage("matches.csv"), "index,");
             try (OutputDirectory next = OutputDirectory.open(dir, SAME_SECOND.plusSeconds(5))) {
+                nextStamp = next.stamp();
                 next.commit();
             }
             assertTrue(Files.exists(dir.resolve(".staging-" + running.stamp())), "a live run keeps its folder");
             running.commit();
         }
-        assertEquals(List.of("matches.csv"), names());
+        assertEquals(List.of(live, nextStamp, "latest").stream().sorted().toList(), names(),
+                "the killed run's staging folder is gone");
     }
 
     @Test

@@ -1,0 +1,150 @@
+package io.github.stpiwc.matching;
+
+import io.github.stpiwc.geo.LocalFrame;
+import io.github.stpiwc.network.RoadEdge;
+import io.github.stpiwc.network.RoadNetwork;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * The road a strategy with a path drove over a trip: its matches' route legs joined, in parts
+ * that start where the path started anew (see {@link RouteLeg#startsPart()}). Each part is a
+ * sequence of whole directed segments, from the first matched fix's segment to the last one's,
+ * each entered at the node the one before it left.
+ *
+ * @param strategy the strategy
+ * @param parts    the parts, in trip order
+ */
+public record Route(Strategy strategy, List<Part> parts) {
+
+    public Route {
+        parts = List.copyOf(parts);
+    }
+
+    /**
+     * One connected part of a route.
+     *
+     * @param number     its number, from 1
+     * @param driven     directed segments in travel order ({@link RouteLeg}'s encoding)
+     * @param firstPoint index of its first matched fix
+     * @param lastPoint  index of its last matched fix
+     * @param start      time of its first matched fix
+     * @param end        time of its last matched fix
+     */
+    public record Part(int number, int[] driven, int firstPoint, int lastPoint, Instant start, Instant end) {
+
+        public Part {
+            driven = driven.clone();
+        }
+
+        @Override
+        public int[] driven() {
+            return driven.clone();
+        }
+
+        /** How many directed segments it has. */
+        public int size() {
+            return driven.length;
+        }
+
+        /** The k-th segment. */
+        public RoadEdge segment(RoadNetwork network, int k) {
+            return network.edges().get(driven[k] >>> 1);
+        }
+
+        /** Whether the k-th segment is driven in way order. */
+        public boolean inWayOrder(int k) {
+            return (driven[k] & 1) == 0;
+        }
+
+        /** Its length: the sum of its segments' lengths [m]. */
+        public double lengthM(RoadNetwork network) {
+            double sum = 0;
+            for (int k = 0; k < driven.length; k++) {
+                sum += Route.lengthM(segment(network, k));
+            }
+            return sum;
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            return o instanceof Part p && p.number == number && Arrays.equals(p.driven, driven)
+                    && p.firstPoint == firstPoint && p.lastPoint == lastPoint && p.start.equals(start)
+                    && p.end.equals(end);
+        }
+
+        @Override
+        public int hashCode() {
+            return 31 * number + Arrays.hashCode(driven);
+        }
+
+        @Override
+        public String toString() {
+            return "Part[" + number + ", points " + firstPoint + ".." + lastPoint + ", " + Arrays.toString(driven) + "]";
+        }
+    }
+
+    /** The length of a segment, as the router measures it [m]. */
+    public static double lengthM(RoadEdge e) {
+        return LocalFrame.distanceM(e.first().latDeg(), e.first().lonDeg(), e.second().latDeg(), e.second().lonDeg());
+    }
+
+    /** Whether the strategy's matches carry route legs. */
+    public static boolean hasRoute(MatchResult r) {
+        for (MatchedPoint p : r.points()) {
+            if (p.leg() != null) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** The route of a result's matches; no parts when they carry no legs. */
+    public static Route of(MatchResult r) {
+        List<Part> parts = new ArrayList<>();
+        int[] driven = new int[0];
+        int n = 0;
+        MatchedPoint first = null;
+        MatchedPoint last = null;
+        for (MatchedPoint p : r.points()) {
+            RouteLeg leg = p.leg();
+            if (!p.isMatched() || leg == null) {
+                continue;
+            }
+            if (leg.startsPart() || first == null) {
+                if (first != null) {
+                    parts.add(part(parts.size() + 1, driven, n, first, last));
+                }
+                first = p;
+                n = 0;
+            }
+            int[] d = leg.driven();
+            if (n + d.length > driven.length) {
+                driven = Arrays.copyOf(driven, Math.max(2 * driven.length, n + d.length));
+            }
+            System.arraycopy(d, 0, driven, n, d.length);
+            n += d.length;
+            last = p;
+        }
+        if (first != null) {
+            parts.add(part(parts.size() + 1, driven, n, first, last));
+        }
+        return new Route(r.strategy(), parts);
+    }
+
+    private static Part part(int number, int[] driven, int n, MatchedPoint first, MatchedPoint last) {
+        return new Part(number, Arrays.copyOf(driven, n), first.fix().index(), last.fix().index(), first.fix().time(),
+                last.fix().time());
+    }
+
+    /** The length of all parts [m]. */
+    public double lengthM(RoadNetwork network) {
+        double sum = 0;
+        for (Part p : parts) {
+            sum += p.lengthM(network);
+        }
+        return sum;
+    }
+}
