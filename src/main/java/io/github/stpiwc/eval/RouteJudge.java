@@ -140,8 +140,15 @@ public final class RouteJudge {
         if (first < 0) {
             return null;
         }
-        int from = Math.min(nearestTrue[first], nearestTrue[last]);
-        int to = Math.max(nearestTrue[first], nearestTrue[last]);
+        // a drive may end where it began: the true route starts at the earliest true segment near
+        // the first judged point and ends at the latest one near the last
+        int from = trueSegmentNear(points.get(indexOf(points, first)).fix(), true);
+        int to = trueSegmentNear(points.get(indexOf(points, last)).fix(), false);
+        if (from > to) {
+            int swap = from;
+            from = to;
+            to = swap;
+        }
         Set<GroundTruth.NodePair> window = new HashSet<>(resolvedPairs.subList(from, to + 1));
         Set<GroundTruth.NodePair> driven = new HashSet<>();
         double offRoute = 0;
@@ -187,6 +194,39 @@ public final class RouteJudge {
             }
         }
         return new Mismatch(offRoute + notDriven, trueRoute);
+    }
+
+    /** Ties within this of the nearest distance are near alike when the true route passes twice [m]. */
+    private static final double NEAR_ALIKE_M = 10;
+
+    /**
+     * The earliest (or latest) true segment, in route order, within {@value #NEAR_ALIKE_M} m of the
+     * nearest one to a fix.
+     */
+    private int trueSegmentNear(GpsFix fix, boolean earliest) {
+        LocalFrame f = LocalFrame.at(fix.latDeg(), fix.lonDeg());
+        double[] d = new double[lat1.length];
+        double best = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < d.length; i++) {
+            d[i] = Planar.pointSegmentDistance(0, 0, f.x(lon1[i]), f.y(lat1[i]), f.x(lon2[i]), f.y(lat2[i]));
+            best = Math.min(best, d[i]);
+        }
+        int pick = -1;
+        for (int i = 0; i < d.length; i++) {
+            if (d[i] <= best + NEAR_ALIKE_M && (pick < 0 || !earliest)) {
+                pick = i;
+            }
+        }
+        return pick;
+    }
+
+    private static int indexOf(List<MatchedPoint> points, int fixIndex) {
+        for (int k = 0; k < points.size(); k++) {
+            if (points.get(k).fix().index() == fixIndex) {
+                return k;
+            }
+        }
+        throw new IllegalArgumentException("no point " + fixIndex);
     }
 
     /** Whether a segment, as an unordered node pair, is on the true route. */

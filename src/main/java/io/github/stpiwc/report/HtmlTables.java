@@ -3,6 +3,7 @@ package io.github.stpiwc.report;
 import io.github.stpiwc.eval.VariantScore;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
+import io.github.stpiwc.matching.Route;
 import java.util.Locale;
 import java.util.Map;
 
@@ -15,7 +16,7 @@ final class HtmlTables {
     private HtmlTables() {
     }
 
-    /** One checkbox a layer, {@code data-layer} naming it: network, truth, points, variant:CODE. */
+    /** One checkbox a layer, {@code data-layer} naming it: network, truth, points, variant:CODE, route:CODE. */
     static String layers(ReportInput in, int drawnSegments) {
         StringBuilder sb = new StringBuilder("<fieldset id=\"layers\"><legend>Layers</legend>\n");
         layer(sb, "network", "#9aa0a6", String.format(Locale.ROOT, "Road network (%,d of %,d segments)",
@@ -26,6 +27,12 @@ final class HtmlTables {
         layer(sb, "points", "#111111", String.format(Locale.ROOT, "GPS points (%,d)", in.trip().size()));
         for (Strategy v : in.results().keySet()) {
             layer(sb, "variant:" + v.code(), LayerColours.of(v), v.code());
+        }
+        for (MatchResult r : in.results().values()) {
+            if (Route.hasRoute(r)) {
+                layer(sb, "route:" + r.strategy().code(), LayerColours.of(r.strategy()), r.strategy().code()
+                        + " route (" + Route.of(r).parts().size() + " parts)");
+            }
         }
         return sb.append("</fieldset>\n").toString();
     }

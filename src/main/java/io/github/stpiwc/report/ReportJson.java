@@ -8,7 +8,9 @@ import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchStatus;
 import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.Route;
 import io.github.stpiwc.network.RoadEdge;
+import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNode;
 import io.github.stpiwc.trajectory.GpsFix;
 import java.io.IOException;
@@ -66,7 +68,8 @@ final class ReportJson {
         Map<Integer, String> labels = new LinkedHashMap<>();
         g.writeArrayFieldStart("variants");
         for (MatchResult r : in.results().values()) {
-            variant(g, r, clip, in.hasTruth() ? in.evaluation().scoresOf(r.strategy().code()) : null, labels);
+            variant(g, r, clip, in.hasTruth() ? in.evaluation().scoresOf(r.strategy().code()) : null, labels,
+                    in.network());
         }
         g.writeEndArray();
         g.writeObjectFieldStart("segmentLabels");
@@ -148,7 +151,7 @@ final class ReportJson {
     }
 
     private static void variant(JsonGenerator g, MatchResult r, NetworkClip clip, Map<Integer, Score> scores,
-                                Map<Integer, String> labels) throws IOException {
+                                Map<Integer, String> labels, RoadNetwork network) throws IOException {
         Strategy v = r.strategy();
         g.writeStartObject();
         g.writeStringField("code", v.code());
@@ -176,6 +179,21 @@ final class ReportJson {
             g.writeNumber(p.candidates());
         }
         g.writeEndArray();
+        if (Route.hasRoute(r)) {
+            // the driven route, part by part, as slots of the drawn segments
+            g.writeArrayFieldStart("route");
+            for (Route.Part part : Route.of(r).parts()) {
+                g.writeStartArray();
+                for (int k = 0; k < part.size(); k++) {
+                    int slot = clip.slotOf(part.segment(network, k));
+                    if (slot >= 0) {
+                        g.writeNumber(slot);
+                    }
+                }
+                g.writeEndArray();
+            }
+            g.writeEndArray();
+        }
         g.writeArrayFieldStart("segment");
         for (MatchedPoint p : r.points()) {
             int slot = p.segment() == null ? -1 : clip.slotOf(p.segment());

@@ -133,7 +133,7 @@ public final class TopologyMatcher implements Matcher {
         if (leader != null && leader.states.length > 0 && stops.follows(leader.fix, fix)) {
             Follower f = new Follower(fix, index);
             if (leader.released) {
-                return List.of(pointOf(leader, nearer(f.fix, leader, null), f.fix, false));
+                return List.of(pointOf(leader, nearer(f.fix, leader, null), f.fix, false, f.fix));
             }
             leader.followers.add(f);
             return List.of();
@@ -273,9 +273,13 @@ public final class TopologyMatcher implements Matcher {
             l.released = true;
             out.add(pointOf(l, l.fix));
             if (!l.followers.isEmpty()) {
-                DirectedCandidate next = nextState();
+                Layer nextLayer = nextWithStates();
+                DirectedCandidate next = nextLayer == null ? null
+                        : nextLayer.states[nextLayer.decided() >= 0 ? nextLayer.decided() : nextLayer.column.best()];
                 for (Follower f : l.followers) {
-                    out.add(pointOf(l, nearer(f.fix, l, next), f.fix, false));
+                    DirectedCandidate s = nearer(f.fix, l, next);
+                    // a follower that takes the next fix's state is driven to it within that fix's window
+                    out.add(pointOf(l, s, f.fix, false, s == next && s != l.states[l.decided()] ? nextLayer.fix : f.fix));
                 }
                 l.followers.clear();
             }
@@ -283,11 +287,11 @@ public final class TopologyMatcher implements Matcher {
         return out;
     }
 
-    /** The state of the next waiting fix with candidates: decided, or the best so far; null if none. */
-    private DirectedCandidate nextState() {
+    /** The next waiting layer with candidates; null if none. */
+    private Layer nextWithStates() {
         for (Layer n : pending) {
             if (n.states.length > 0) {
-                return n.states[n.decided() >= 0 ? n.decided() : n.column.best()];
+                return n;
             }
         }
         return null;
@@ -304,7 +308,7 @@ public final class TopologyMatcher implements Matcher {
         if (l.states.length == 0) {
             return MatchedPoint.unmatched(fix, MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.NO_CANDIDATE);
         }
-        return pointOf(l, l.states[l.decided()], fix, l.column.back(l.decided()) < 0);
+        return pointOf(l, l.states[l.decided()], fix, l.column.back(l.decided()) < 0, fix);
     }
 
     /**
@@ -312,13 +316,14 @@ public final class TopologyMatcher implements Matcher {
      * driven to it from the last match given out.
      *
      * @param pathStart whether the state starts a path of the Viterbi decoding
+     * @param bounding  the fix whose STP window with the last match's bounds the drive to s
      */
-    private MatchedPoint pointOf(Layer l, DirectedCandidate s, GpsFix fix, boolean pathStart) {
+    private MatchedPoint pointOf(Layer l, DirectedCandidate s, GpsFix fix, boolean pathStart, GpsFix bounding) {
         double d = fix == l.fix ? s.distanceM() : RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()),
                 fix.latDeg(), fix.lonDeg(), s.edge());
         return new MatchedPoint(fix, MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.MATCHED, l.states.length,
                 s.edge(), s.entry(), s.exit(), l.decided() >= 0 ? l.column.score(l.decided()) : Double.NaN, d,
-                angleOf(s), Double.NaN, Double.NaN, 0, legTo(s, fix, pathStart));
+                angleOf(s), Double.NaN, Double.NaN, 0, legTo(s, bounding, pathStart));
     }
 
     /**
@@ -327,9 +332,9 @@ public final class TopologyMatcher implements Matcher {
      * where the path starts, or where two consecutive decisions (which online decoding may take
      * from different best paths) are not joined within the bound.
      */
-    private RouteLeg legTo(DirectedCandidate s, GpsFix fix, boolean pathStart) {
+    private RouteLeg legTo(DirectedCandidate s, GpsFix bounding, boolean pathStart) {
         LastMatch from = lastMatch;
-        lastMatch = new LastMatch(s.edge(), s.wayOrder(), s.t(), fix);
+        lastMatch = new LastMatch(s.edge(), s.wayOrder(), s.t(), bounding);
         int own = RouteLeg.directed(s.edge().index(), s.wayOrder());
         if (pathStart || from == null) {
             return new RouteLeg(true, new int[] {own});
@@ -339,7 +344,7 @@ public final class TopologyMatcher implements Matcher {
             return new RouteLeg(false, from.wayOrder() == s.wayOrder() ? new int[0] : new int[] {own});
         }
         double toExit = (1 - from.t()) * router.lengthM(from.edge());
-        router.searchFrom(from.exit().index(), Math.max(0, reachableM(from.fix(), fix) - toExit));
+        router.searchFrom(from.exit().index(), Math.max(0, reachableM(from.fix(), bounding) - toExit));
         int[] path = router.pathTo(s.entry().index());
         if (path == null) {
             return new RouteLeg(true, new int[] {own});

@@ -302,6 +302,23 @@
     ctx.globalAlpha = 1;
   }
 
+  /** The route a variant with a path drove, part by part, as a broad band along the roads. */
+  function drawRoute(v, r) {
+    v.route.forEach(function (part) {
+      ctx.beginPath();
+      for (var i = 0; i < part.length; i++) {
+        if (segmentInView(part[i], r)) { pathSegment(ctx, part[i]); }
+      }
+      ctx.globalAlpha = 0.35;
+      ctx.strokeStyle = v.colour;
+      ctx.lineCap = 'round';
+      ctx.lineWidth = 10;
+      ctx.stroke();
+      ctx.lineCap = 'butt';
+      ctx.globalAlpha = 1;
+    });
+  }
+
   /** The chosen segments of one variant: wider for earlier layers, so that all stay visible. */
   function drawChosen(v, order, visibleCount, r) {
     ctx.beginPath();
@@ -440,6 +457,9 @@
     var markers = 0;
     if (layerOn.network) { network = drawNetwork(r); }
     if (layerOn.truth && data.truth) { drawTruth(r); }
+    data.variants.forEach(function (v) {
+      if (v.route && layerOn['route:' + v.code]) { drawRoute(v, r); }
+    });
     var shown = visibleVariants();
     shown.forEach(function (v, i) { drawChosen(v, i, shown.length, r); });
     shown.forEach(function (v) { drawLinks(v, r); });
@@ -666,7 +686,7 @@
   /**
    * A view asked for in the address: #point=N centres on GPS point N (its position in the trip) and
    * shows its details, #zoom=Z sets the scale [CSS px per m], #layers=A,B shows only the layers named
-   * (network, truth, points, variant:CODE); e.g. report.html#point=500&zoom=2&layers=points,variant:AV.
+   * (network, truth, points, variant:CODE, route:CODE); e.g. report.html#point=500&zoom=2&layers=points,variant:AV.
    */
   function viewFromAddress() {
     var q = {};

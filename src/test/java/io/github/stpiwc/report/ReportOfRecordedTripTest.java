@@ -9,6 +9,7 @@ import io.github.stpiwc.eval.GroundTruth;
 import io.github.stpiwc.eval.Score;
 import io.github.stpiwc.eval.VariantScore;
 import io.github.stpiwc.geo.LocalFrame;
+import io.github.stpiwc.matching.Route;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
@@ -35,7 +36,8 @@ class ReportOfRecordedTripTest {
     void pageIsWellFormedAndHasEveryLayerWithTruth() {
         ReportPage page = t.pageWithTruth();
         page.assertWellFormed();
-        assertEquals(List.of("network", "truth", "points", "variant:S0", "variant:GV", "variant:AV", "variant:iwc", "variant:TP"),
+        assertEquals(List.of("network", "truth", "points", "variant:S0", "variant:GV", "variant:AV", "variant:iwc",
+                "variant:TP", "route:TP"),
                 page.layers());
         assertTrue(page.html.contains("<canvas id=\"map\""));
         assertEquals(ReportJson.FORMAT, page.data.get("format").asText());
@@ -173,7 +175,8 @@ class ReportOfRecordedTripTest {
     void withoutTruthThereIsNoRouteNoScoreAndNoEvaluationTable() {
         ReportPage page = ReportPage.render(t.withoutTruth());
         page.assertWellFormed();
-        assertEquals(List.of("network", "points", "variant:S0", "variant:GV", "variant:AV", "variant:iwc", "variant:TP"),
+        assertEquals(List.of("network", "points", "variant:S0", "variant:GV", "variant:AV", "variant:iwc", "variant:TP",
+                "route:TP"),
                 page.layers());
         assertTrue(page.data.get("truth").isNull());
         for (JsonNode v : page.data.get("variants")) {
@@ -181,6 +184,30 @@ class ReportOfRecordedTripTest {
         }
         assertFalse(page.html.contains("<table id=\"evaluation\">"));
         assertTrue(page.html.contains("<table id=\"summary\">"));
+    }
+
+    @Test
+    void theRouteLayerHoldsTpsRoutePartByPartAsDrawnSegments() {
+        ReportPage page = t.pageWithTruth();
+        JsonNode tp = null;
+        for (JsonNode v : page.data.get("variants")) {
+            if (v.get("code").asText().equals("TP")) {
+                tp = v;
+            } else {
+                assertFalse(v.has("route"), v.get("code").asText() + " has no path");
+            }
+        }
+        Route route = Route.of(t.results.get(Strategy.TP));
+        JsonNode parts = tp.get("route");
+        assertEquals(route.parts().size(), parts.size());
+        int segments = page.data.get("network").get("segments").size() / 2;
+        for (int i = 0; i < parts.size(); i++) {
+            assertTrue(parts.get(i).size() > 0);
+            assertTrue(parts.get(i).size() <= route.parts().get(i).size());
+            for (JsonNode slot : parts.get(i)) {
+                assertTrue(slot.asInt() >= 0 && slot.asInt() < segments);
+            }
+        }
     }
 
     @Test
