@@ -44,7 +44,8 @@ final class Defaults implements IDefaultValueProvider {
             new Flag("--tp-heading", "headingWeight", () -> DEFAULTS.tp().headingWeight()),
             new Flag("--tp-beta", "betaM", () -> DEFAULTS.tp().betaM()),
             new Flag("--tp-uturn", "uTurnPenaltyM", () -> DEFAULTS.tp().uTurnPenaltyM()),
-            new Flag("--tp-max-gap", "maxGapS", () -> DEFAULTS.tp().maxGapS()),
+            new Flag("--tp-max-speed", "maxSpeedMps", () -> DEFAULTS.tp().maxSpeedMps()),
+            new Flag("--tp-detour", "detourFactor", () -> DEFAULTS.tp().detourFactor()),
             new Flag("--tp-min-move", "minMoveM", () -> DEFAULTS.tp().minMoveM()),
             new Flag("--speed-unit", "speedUnit", () -> TripOptions.defaults().speedUnit()),
             new Flag("--zone", "zone", () -> TripOptions.defaults().zone()));

@@ -113,9 +113,16 @@ final class MatchingOptions {
             description = "TP: route length charged for a U-turn inside a segment [m] (default: ${DEFAULT-VALUE}).")
     double tpUturnM;
 
-    @Option(names = "--tp-max-gap", paramLabel = "S",
-            description = "TP: a time gap longer than this restarts the path [s] (default: ${DEFAULT-VALUE}).")
-    double tpMaxGapS;
+    @Option(names = "--tp-max-speed", paramLabel = "M/S",
+            description = "TP: the fastest a vehicle drives; in a time gap dt it reaches at most this times dt of "
+                    + "road (or the STP window's 2L when more), and a fix that no candidate can reach restarts the "
+                    + "path [m/s] (default: ${DEFAULT-VALUE}).")
+    double tpMaxSpeedMps;
+
+    @Option(names = "--tp-detour", paramLabel = "K",
+            description = "TP: a route between two fixes is at most K times their straight distance (or the STP "
+                    + "window's 2L when more) [1] (default: ${DEFAULT-VALUE}).")
+    double tpDetour;
 
     @Option(names = "--tp-min-move", paramLabel = "M",
             description = "TP: a fix closer than this to the last fix used is no new observation and shares its "
@@ -161,7 +168,8 @@ final class MatchingOptions {
         try {
             return new MatchOptions(new StpParameters(minDistanceM, minAxisM, maxAxisM, growIfEmpty, window, windowIndex),
                     new IwcParameters(wd, epsDistanceM, epsAngleRad),
-                    new TpParameters(tpLag, tpRadiusM, tpSigmaM, tpHeading, tpBetaM, tpUturnM, tpMaxGapS, tpMinMoveM));
+                    new TpParameters(tpLag, tpRadiusM, tpSigmaM, tpHeading, tpBetaM, tpUturnM,
+                            tpMaxSpeedMps, tpDetour, tpMinMoveM));
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), Defaults.inFlags(e.getMessage()));
         }

@@ -8,22 +8,19 @@ import io.github.stpiwc.trajectory.GpsFix;
 /**
  * TP's filter of fixes that bring no new observation (Newson and Krumm: the GPS error of a vehicle
  * standing still is not independent from fix to fix): a fix that stays within the minimum move of
- * the last fix used, within the time gap, follows it and shares its match.
+ * the last fix used follows it and shares its match, however long it came after it.
  */
 final class StopFilter {
 
-    private final double maxGapS;
     private final double minMoveM;
 
     StopFilter(TpParameters p) {
-        this.maxGapS = p.maxGapS();
         this.minMoveM = p.minMoveM();
     }
 
     /** Whether {@code fix} stayed near {@code leader}, the last fix used: then it follows it. */
     boolean follows(GpsFix leader, GpsFix fix) {
-        return leader.secondsTo(fix) <= maxGapS
-                && LocalFrame.distanceM(leader.latDeg(), leader.lonDeg(), fix.latDeg(), fix.lonDeg()) < minMoveM;
+        return LocalFrame.distanceM(leader.latDeg(), leader.lonDeg(), fix.latDeg(), fix.lonDeg()) < minMoveM;
     }
 
     /**

@@ -31,8 +31,9 @@ import java.util.List;
  *       whole trip;</li>
  *   <li>stops ({@link StopFilter}): a fix that stays near the last one used shares its match.</li>
  * </ul>
- * A time gap, or a point that no candidate of the previous one can reach, restarts the path (counted
- * by {@link #restarts()}); a fix with no candidate is reported unmatched and the path goes on
+ * A point that no candidate of the previous one can reach restarts the path (counted by
+ * {@link #restarts()}): what is reachable grows with the time gap, as far as the vehicle can drive in
+ * it ({@link TpProbabilities#reachableM}), so a sparse sampling keeps its path; a fix with no candidate is reported unmatched and the path goes on
  * around it. Not thread-safe: one instance per trip.
  */
 public final class TopologyMatcher implements Matcher {
@@ -163,7 +164,7 @@ public final class TopologyMatcher implements Matcher {
         }
         Layer prev = last;
         LagViterbi.Column column = null;
-        if (prev != null && !(prev.fix.secondsTo(fix) > p.maxGapS())) {
+        if (prev != null) {
             column = LagViterbi.extend(prev.column, index, emission, new Routes(prev, fix, states), PRUNE);
         }
         if (column == null) {
@@ -194,7 +195,7 @@ public final class TopologyMatcher implements Matcher {
             this.from = prev.states;
             this.to = to;
             this.straight = LocalFrame.distanceM(prev.fix.latDeg(), prev.fix.lonDeg(), fix.latDeg(), fix.lonDeg());
-            this.bound = reachableM(prev.fix, fix);
+            this.bound = reachableM(prev.fix, fix, straight);
         }
 
         @Override
@@ -226,12 +227,12 @@ public final class TopologyMatcher implements Matcher {
     }
 
     /** {@link TpProbabilities#reachableM} of two fixes, with L of their STP window. */
-    private double reachableM(GpsFix a, GpsFix b) {
+    private double reachableM(GpsFix a, GpsFix b, double straightM) {
         double dt = a.secondsTo(b);
         if (!(dt > 0)) {
-            return probabilities.reachableM(stp.minDistanceM());
+            return probabilities.reachableM(stp.minDistanceM(), 0, straightM);
         }
-        return probabilities.reachableM(StpWindow.between(a, b, stp).semiMajorM());
+        return probabilities.reachableM(StpWindow.between(a, b, stp).semiMajorM(), dt, straightM);
     }
 
     /** Emits, in order, the waiting points that are decided (or have no candidate) up to {@code upTo}. */

@@ -10,14 +10,21 @@ package io.github.stpiwc.tp;
  * @param sigmaM            standard deviation of GPS error, the scale of the distance term [m]
  * @param headingWeight     weight κ of the heading term −κ·(1 − cos a), a the angle between the
  *                          heading and the candidate's direction of travel [1]
- * @param betaM             scale of the transition term −|route − straight| / β [m]
+ * @param betaM             scale of the transition term −|route − straight| / β, whatever the time
+ *                          gap of the fixes (a β growing with the gap was measured worse) [m]
  * @param uTurnPenaltyM     extra route length charged for a U-turn in the middle of a segment [m]
- * @param maxGapS           a time gap longer than this restarts the path [s]
+ * @param maxSpeedMps       the fastest a vehicle drives: in a time gap Δt it drives at most
+ *                          v·Δt, which bounds the driving distance between the candidates of two
+ *                          fixes, with the STP window and the detour factor [m/s]
+ * @param detourFactor      a route between two fixes is at most this many times their straight
+ *                          distance (on top of the STP window's bound), so a long stop does not
+ *                          open the whole map [1]
  * @param minMoveM          a fix closer than this to the last one that was used brings no new
  *                          observation: it takes that fix's match [m]
  */
 public record TpParameters(int lag, double radiusM, double sigmaM, double headingWeight, double betaM,
-                           double uTurnPenaltyM, double maxGapS, double minMoveM) {
+                           double uTurnPenaltyM, double maxSpeedMps, double detourFactor,
+                           double minMoveM) {
 
     /** The lag of offline matching: the best path over the whole trip. */
     public static final int FULL_LAG = Integer.MAX_VALUE;
@@ -32,20 +39,31 @@ public record TpParameters(int lag, double radiusM, double sigmaM, double headin
         if (!(radiusM > 0) || !(sigmaM > 0) || !(betaM > 0)) {
             throw new IllegalArgumentException("radiusM, sigmaM and betaM must be > 0, got " + radiusM + ", " + sigmaM + " and " + betaM);
         }
-        if (!(headingWeight >= 0) || !(uTurnPenaltyM >= 0) || !(maxGapS > 0) || !(minMoveM >= 0)) {
-            throw new IllegalArgumentException("headingWeight, uTurnPenaltyM and minMoveM must be >= 0 and maxGapS > 0, got "
-                    + headingWeight + ", " + uTurnPenaltyM + ", " + minMoveM + " and " + maxGapS);
+        if (!(headingWeight >= 0) || !(uTurnPenaltyM >= 0) || !(minMoveM >= 0)) {
+            throw new IllegalArgumentException("headingWeight, uTurnPenaltyM and minMoveM must be >= 0, got "
+                    + headingWeight + ", " + uTurnPenaltyM + " and " + minMoveM);
+        }
+        if (!(maxSpeedMps > 0) || Double.isInfinite(maxSpeedMps) || !(detourFactor >= 1) || Double.isInfinite(detourFactor)) {
+            throw new IllegalArgumentException("maxSpeedMps must be > 0 and detourFactor >= 1, both finite, got "
+                    + maxSpeedMps + " and " + detourFactor);
         }
     }
 
     /** Online with a lag of 2 points, and the measured defaults. */
     public static TpParameters defaults() {
-        return new TpParameters(2, 80, 8, 2, 5, 50, 60, 6);
+        return new TpParameters(2, 80, 8, 2, 5, 50, 40, 3, 6);
     }
 
     /** The same with another lag. */
     public TpParameters withLag(int newLag) {
-        return new TpParameters(newLag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, maxGapS, minMoveM);
+        return new TpParameters(newLag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, maxSpeedMps,
+                detourFactor, minMoveM);
+    }
+
+    /** The same with another speed bound [m/s] and detour factor [1]. */
+    public TpParameters withReach(double newMaxSpeedMps, double newDetourFactor) {
+        return new TpParameters(lag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, newMaxSpeedMps,
+                newDetourFactor, minMoveM);
     }
 
     /** Whether matches wait for the whole trip. */

@@ -15,12 +15,16 @@ public final class TpProbabilities {
     private final double headingWeight;
     private final double betaM;
     private final double radiusM;
+    private final double maxSpeedMps;
+    private final double detourFactor;
 
     public TpProbabilities(TpParameters p) {
         this.sigmaM = p.sigmaM();
         this.headingWeight = p.headingWeight();
         this.betaM = p.betaM();
         this.radiusM = p.radiusM();
+        this.maxSpeedMps = p.maxSpeedMps();
+        this.detourFactor = p.detourFactor();
     }
 
     /** The distance term −½(d/σ)² of a candidate d metres from its fix [log-likelihood]. */
@@ -47,20 +51,26 @@ public final class TpProbabilities {
 
     /**
      * The transition term −|route − straight| / β: the driving distance between two candidates
-     * against the straight distance between their fixes [log-likelihood].
+     * against the straight distance between their fixes [log-likelihood]. β does not grow with the
+     * time gap: a β growing as 0.1-5 m per second of gap was measured worse at every sampling rate.
      */
     public double transitionTerm(double routeM, double straightM) {
         return -Math.abs(routeM - straightM) / betaM;
     }
 
     /**
-     * The farthest driving distance between candidates of two fixes: the STP ellipse of the fixes
-     * bounds the vehicle's own path by its major axis 2L, and each candidate lies up to the
-     * candidate radius off its fix [m].
+     * The farthest driving distance between candidates of two fixes Δt apart: the vehicle's own path
+     * is bounded by the STP ellipse's major axis 2L, or, when that is more, by what it can drive in
+     * the gap, v·Δt, but no more than the detour factor k times the straight distance s of the fixes;
+     * each candidate lies up to the candidate radius r off its fix:
+     * 2r + max(2L, min(v·Δt, k·s)) [m].
      *
      * @param semiMajorM L of the STP window of the two fixes [m]
+     * @param gapS       the time gap Δt of the fixes [s]; 0 when unknown
+     * @param straightM  the straight distance s between the fixes [m]
      */
-    public double reachableM(double semiMajorM) {
-        return 2 * semiMajorM + 2 * radiusM;
+    public double reachableM(double semiMajorM, double gapS, double straightM) {
+        double driven = gapS > 0 ? Math.min(maxSpeedMps * gapS, detourFactor * straightM) : 0;
+        return 2 * radiusM + Math.max(2 * semiMajorM, driven);
     }
 }

@@ -49,7 +49,7 @@ class ExitCodesCliTest {
         Run r = run("match", "--help");
         assertEquals(0, r.exit);
         for (String expected : List.of("--min-distance=M", "Least semi-major axis", "(default: 5)",
-                "(default: 300)", "(default: 0.5)", "(default: 2)", "(default: 80)", "(default: 60)")) {
+                "(default: 300)", "(default: 0.5)", "(default: 2)", "(default: 80)", "--tp-max-speed=M/S", "(default: 40)")) {
             assertTrue(r.out.contains(expected), expected + " in\n" + r.out);
         }
     }

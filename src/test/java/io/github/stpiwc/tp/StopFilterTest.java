@@ -22,9 +22,10 @@ class StopFilterTest {
     }
 
     @Test
-    void afterALongGapAFixNeverFollows() {
+    void aFixWithinTheMinimumMoveFollowsHoweverLongAfter() {
         assertTrue(filter.follows(fix(0, 0, 0, 0, 0), fix(1, 60, 1, 0, 0)));
-        assertFalse(filter.follows(fix(0, 0, 0, 0, 0), fix(1, 61, 1, 0, 0)));
+        assertTrue(filter.follows(fix(0, 0, 0, 0, 0), fix(1, 3600, 1, 0, 0))); // an hour parked
+        assertFalse(filter.follows(fix(0, 0, 0, 0, 0), fix(1, 3600, 6.1, 0, 0)));
     }
 
     @Test

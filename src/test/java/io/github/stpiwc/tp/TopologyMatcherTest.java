@@ -80,7 +80,7 @@ class TopologyMatcherTest {
     }
 
     @Test
-    void timeGapRestartsThePathAndIsCounted() {
+    void aLongTimeGapKeepsThePathWhenTheVehicleCouldHaveDrivenIt() {
         TopologyMatcher m = matcher(parallelRoads(), 2);
         for (int i = 0; i < 4; i++) {
             m.update(fix(i, i, -200 + 10 * i, 1, 10));
@@ -88,7 +88,30 @@ class TopologyMatcherTest {
         m.update(fix(4, 4 + 3600, -150, 1, 10));
         m.update(fix(5, 5 + 3600, -140, 1, 10));
         m.finish();
-        assertEquals(1, m.restarts());
+        assertEquals(0, m.restarts());
+    }
+
+    /** A U: east along y = 0 to x = 300, north to y = 150, back west; fixes at 10 m/s on the lower leg. */
+    private static int restartsAfterTheTurn(double gapS) {
+        RoadNetwork u = new Plane().node(1, 0, 0).node(2, 300, 0).node(3, 300, 150).node(4, 0, 150)
+                .way(1, Oneway.NO, 1, 2, 3, 4).network();
+        TopologyMatcher m = matcher(u, 2);
+        for (int i = 0; i < 4; i++) {
+            m.update(fix(i, i, 10 * i, 0, 10));
+        }
+        // (200, 150): 227 m straight from (30, 0), 520 m by road
+        m.update(fix(4, 3 + gapS, 200, 150, 10));
+        m.update(fix(5, 4 + gapS, 190, 150, 10));
+        m.finish();
+        return m.restarts();
+    }
+
+    @Test
+    void aFixFartherByRoadThanTheVehicleCanDriveInTheGapRestartsThePath() {
+        // 1 s: 2r + max(2L, min(40 m/s · 1 s, 3 · 227 m)) = 160 + 2 · 118.4 = 397 m < 520 m
+        assertEquals(1, restartsAfterTheTurn(1));
+        // 120 s: 160 + max(2 · 300, min(4,800, 680)) = 840 m >= 520 m: the path goes on
+        assertEquals(0, restartsAfterTheTurn(120));
     }
 
     @Test

@@ -33,6 +33,9 @@ class TpProbabilitiesTest {
         assertEquals(-4.0, TpProbabilities.headingTerm(2, -1), 1e-15); // a = 180°
     }
 
+    /** 40 m/s, detour factor 3 (the defaults, written out). */
+    private final TpProbabilities sparse = new TpProbabilities(TpParameters.defaults().withReach(40, 3));
+
     @Test
     void transitionTermChargesTheDetourEitherWayOverBeta() {
         assertEquals(0, p.transitionTerm(100, 100), 0);
@@ -41,7 +44,22 @@ class TpProbabilitiesTest {
     }
 
     @Test
-    void reachableDistanceIsTheMajorAxisPlusTwoRadii() {
-        assertEquals(2 * 50 + 2 * 80, p.reachableM(50), 1e-12);
+    void reachableDistanceIsTheMajorAxisPlusTwoRadiiWhenTheGapIsShort() {
+        // 1 s at 10 m/s: L = 10 m, v·Δt = 40 m but k·s = 3 · 10 m = 30 m; 2L = 20 m < 30 m
+        assertEquals(2 * 80 + 30, sparse.reachableM(10, 1, 10), 1e-12);
+        // 1 s, a jump of 100 m (L = c + 5 = 55 m): 2L = 110 m > min(40 m, 300 m)
+        assertEquals(2 * 80 + 110, sparse.reachableM(55, 1, 100), 1e-12);
+        // no time: the major axis alone
+        assertEquals(2 * 80 + 10, sparse.reachableM(5, 0, 100), 1e-12);
+    }
+
+    @Test
+    void reachableDistanceGrowsWithWhatTheVehicleCanDriveInTheGap() {
+        // 120 s, 1,500 m apart, L capped at 300 m: min(40 · 120, 3 · 1,500) = min(4,800, 4,500) = 4,500 m
+        assertEquals(2 * 80 + 4500, sparse.reachableM(300, 120, 1500), 1e-12);
+        // 60 s, 1,000 m apart: min(2,400, 3,000) = 2,400 m
+        assertEquals(2 * 80 + 2400, sparse.reachableM(300, 60, 1000), 1e-12);
+        // an hour parked, 20 m apart: min(144,000, 60) = 60 m, less than 2L = 600 m
+        assertEquals(2 * 80 + 600, sparse.reachableM(300, 3600, 20), 1e-12);
     }
 }
