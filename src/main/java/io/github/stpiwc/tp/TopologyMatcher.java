@@ -37,8 +37,9 @@ import java.util.List;
  * </ul>
  * A point that no candidate of the previous one can reach restarts the path (counted by
  * {@link #restarts()}): what is reachable grows with the time gap, as far as the vehicle can drive in
- * it ({@link TpProbabilities#reachableM}), so a sparse sampling keeps its path; a fix with no candidate is reported unmatched and the path goes on
- * around it. Not thread-safe: one instance per trip.
+ * it ({@link TpProbabilities#reachableM}), so a sparse sampling keeps its path; a fix with no
+ * candidate is reported unmatched and the path goes on around it. Each match carries the road driven
+ * to it from the match before ({@link RouteLeg}). Not thread-safe: one instance per trip.
  */
 public final class TopologyMatcher implements Matcher {
 
@@ -345,7 +346,9 @@ public final class TopologyMatcher implements Matcher {
             return new RouteLeg(false, from.wayOrder() == s.wayOrder() ? new int[0] : new int[] {own});
         }
         double toExit = (1 - from.t()) * router.lengthM(from.edge());
-        router.searchFrom(from.exit().index(), Math.max(0, reachableM(from.fix(), bounding) - toExit));
+        double straight = LocalFrame.distanceM(from.fix().latDeg(), from.fix().lonDeg(), bounding.latDeg(),
+                bounding.lonDeg());
+        router.searchFrom(from.exit().index(), Math.max(0, reachableM(from.fix(), bounding, straight) - toExit));
         int[] path = router.pathTo(s.entry().index());
         if (path == null) {
             return new RouteLeg(true, new int[] {own});

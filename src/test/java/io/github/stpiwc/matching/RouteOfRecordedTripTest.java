@@ -21,7 +21,7 @@ import java.util.List;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
-/** TP's route over a recorded drive near Rome (984 fixes, 3 restarts), online and offline. */
+/** TP's route over a recorded drive near Rome (984 fixes), online and offline. */
 class RouteOfRecordedTripTest {
 
     private static final Path TRACK = Path.of("data/kubicka/00000051");
@@ -64,16 +64,14 @@ class RouteOfRecordedTripTest {
 
     @ParameterizedTest(name = "lag {0}")
     @ValueSource(strings = {"2", "full"})
-    void aRestartSplitsTheRouteIntoParts(String lag) {
+    void oneUnbrokenPathIsOnePartFromTheFirstFixToTheLast(String lag) {
         MatchResult r = tp(lag);
         Route route = Route.of(r);
-        assertEquals(3, r.restarts());
-        assertEquals(r.restarts() + 1, route.parts().size(), route.parts().toString());
-        for (int i = 1; i < route.parts().size(); i++) {
-            assertTrue(route.parts().get(i).firstPoint() > route.parts().get(i - 1).lastPoint());
-        }
+        assertEquals(0, r.restarts());
+        assertEquals(1, route.parts().size(), route.parts().toString());
         assertEquals(0, route.parts().get(0).firstPoint());
-        assertEquals(TRIP.size() - 1, route.parts().get(route.parts().size() - 1).lastPoint());
+        assertEquals(TRIP.size() - 1, route.parts().get(0).lastPoint());
+        assertEquals(TRIP.fixes().get(0).time(), route.parts().get(0).start());
     }
 
     @ParameterizedTest(name = "lag {0}")
