@@ -30,8 +30,9 @@ final class HtmlTables {
         }
         for (MatchResult r : in.results().values()) {
             if (Route.hasRoute(r)) {
+                int parts = Route.of(r).parts().size();
                 layer(sb, "route:" + r.strategy().code(), LayerColours.of(r.strategy()), r.strategy().code()
-                        + " route (" + Route.of(r).parts().size() + " parts)");
+                        + " route (" + parts + (parts == 1 ? " part)" : " parts)"));
             }
         }
         return sb.append("</fieldset>\n").toString();

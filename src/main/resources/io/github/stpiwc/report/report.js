@@ -309,10 +309,10 @@
       for (var i = 0; i < part.length; i++) {
         if (segmentInView(part[i], r)) { pathSegment(ctx, part[i]); }
       }
-      ctx.globalAlpha = 0.35;
+      ctx.globalAlpha = 0.45;
       ctx.strokeStyle = v.colour;
       ctx.lineCap = 'round';
-      ctx.lineWidth = 10;
+      ctx.lineWidth = 12;
       ctx.stroke();
       ctx.lineCap = 'butt';
       ctx.globalAlpha = 1;
