@@ -119,9 +119,9 @@ public final class RouteJudge {
 
     /**
      * The mismatch of the route a strategy's matches drove ({@link MatchedPoint#leg()}) with the true
-     * route, both taken between the first and the last judged point: the true route from the true
-     * segment nearest the first to the one nearest the last; the matched route from the first's
-     * segment along every leg up to the last's. Each driven segment off the true route counts as
+     * route, both taken over the judged part of the drive: the true route from the earliest to the
+     * latest true segment a judged point is nearest to; the matched route from the first judged
+     * point's segment along every leg up to the last's. Each driven segment off the true route counts as
      * often as it is driven; each true segment no leg drives counts once. Null when the matches
      * carry no route or no point is judged.
      *
@@ -140,14 +140,16 @@ public final class RouteJudge {
         if (first < 0) {
             return null;
         }
-        // a drive may end where it began: the true route starts at the earliest true segment near
-        // the first judged point and ends at the latest one near the last
-        int from = trueSegmentNear(points.get(indexOf(points, first)).fix(), true);
-        int to = trueSegmentNear(points.get(indexOf(points, last)).fix(), false);
-        if (from > to) {
-            int swap = from;
-            from = to;
-            to = swap;
+        // the true route the judged points lie along: from the earliest true segment one of them is
+        // nearest to, to the latest (a drive that ends where it began, or turns back, counts whole)
+        int from = Integer.MAX_VALUE;
+        int to = -1;
+        for (MatchedPoint p : points) {
+            int t = nearestTrue[p.fix().index()];
+            if (t >= 0) {
+                from = Math.min(from, t);
+                to = Math.max(to, t);
+            }
         }
         Set<GroundTruth.NodePair> window = new HashSet<>(resolvedPairs.subList(from, to + 1));
         Set<GroundTruth.NodePair> driven = new HashSet<>();
@@ -194,39 +196,6 @@ public final class RouteJudge {
             }
         }
         return new Mismatch(offRoute + notDriven, trueRoute);
-    }
-
-    /** Ties within this of the nearest distance are near alike when the true route passes twice [m]. */
-    private static final double NEAR_ALIKE_M = 10;
-
-    /**
-     * The earliest (or latest) true segment, in route order, within {@value #NEAR_ALIKE_M} m of the
-     * nearest one to a fix.
-     */
-    private int trueSegmentNear(GpsFix fix, boolean earliest) {
-        LocalFrame f = LocalFrame.at(fix.latDeg(), fix.lonDeg());
-        double[] d = new double[lat1.length];
-        double best = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < d.length; i++) {
-            d[i] = Planar.pointSegmentDistance(0, 0, f.x(lon1[i]), f.y(lat1[i]), f.x(lon2[i]), f.y(lat2[i]));
-            best = Math.min(best, d[i]);
-        }
-        int pick = -1;
-        for (int i = 0; i < d.length; i++) {
-            if (d[i] <= best + NEAR_ALIKE_M && (pick < 0 || !earliest)) {
-                pick = i;
-            }
-        }
-        return pick;
-    }
-
-    private static int indexOf(List<MatchedPoint> points, int fixIndex) {
-        for (int k = 0; k < points.size(); k++) {
-            if (points.get(k).fix().index() == fixIndex) {
-                return k;
-            }
-        }
-        throw new IllegalArgumentException("no point " + fixIndex);
     }
 
     /** Whether a segment, as an unordered node pair, is on the true route. */

@@ -2,9 +2,14 @@ package io.github.stpiwc.eval;
 
 import static io.github.stpiwc.Plane.fix;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
 
 import io.github.stpiwc.Plane;
+import io.github.stpiwc.matching.MatchStatus;
+import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.RouteLeg;
 import io.github.stpiwc.matching.SegmentChoice;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
@@ -118,5 +123,65 @@ class RouteJudgeTest {
         assertEquals(1, s.wrong());
         assertEquals(100.0 / 3, s.goodnessPct(), 1e-9);
         assertEquals(200.0 / 3, s.directionPct(), 1e-9);
+    }
+
+    /** A TP-like match of fix i at (x, y) on a way, with the leg of directed segments given. */
+    private MatchedPoint matched(int i, double x, double y, RoadEdge e, boolean startsPart, RoadEdge... leg) {
+        int[] driven = new int[leg.length];
+        for (int k = 0; k < leg.length; k++) {
+            driven[k] = RouteLeg.directed(leg[k].index(), true);
+        }
+        return new MatchedPoint(fix(i, i, x, y, 10), MatchedPoint.NO_WINDOW, Strategy.TP, MatchStatus.MATCHED, 1, e,
+                e.first(), e.second(), 0, Math.abs(y), 0, 0, 0, 0, new RouteLeg(startsPart, driven));
+    }
+
+    private RoadEdge segment(long wayId, int index) {
+        return n.edges().stream().filter(e -> e.wayId() == wayId && e.segmentIndex() == index).findFirst()
+                .orElseThrow();
+    }
+
+    @Test
+    void aRouteAlongTheTruthHasNoMismatch() {
+        RoadEdge a = segment(10, 0);
+        RoadEdge b = segment(10, 1);
+        List<MatchedPoint> points = List.of(matched(2, 30, 2, a, true, a), matched(3, 90, 2, a, false),
+                matched(4, 150, 2, b, false, b));
+        RouteJudge.Mismatch m = judge.routeMismatch(points, nearest(points));
+        assertEquals(0, m.errorM(), 1e-6);
+        assertEquals(200, m.trueRouteM(), 0.01);
+    }
+
+    @Test
+    void aDetourCountsItsOffRouteLengthAndTheTrueRouteItMissed() {
+        // driven: segment 1-2 of the truth, then the parallel way 20 (100 m) instead of 2-3
+        RoadEdge a = segment(10, 0);
+        RoadEdge parallel = segment(20, 0);
+        List<MatchedPoint> points = List.of(matched(2, 30, 2, a, true, a), matched(3, 150, 14, parallel, false,
+                parallel), matched(4, 190, 2, segment(10, 1), true, segment(10, 1)));
+        RouteJudge.Mismatch m = judge.routeMismatch(points, nearest(points));
+        // d- = 100 m of way 20; d+ = 0 (2-3 is driven by the restart at point 4); d0 = 200 m
+        assertEquals(100, m.errorM(), 0.01);
+        assertEquals(200, m.trueRouteM(), 0.01);
+        List<MatchedPoint> missed = List.of(points.get(0), points.get(1));
+        RouteJudge.Mismatch n2 = judge.routeMismatch(missed, nearest(missed));
+        // the judged points reach as far as 2-3, which is never driven: d+ = 100 m
+        assertEquals(200, n2.errorM(), 0.01);
+    }
+
+    @Test
+    void matchesWithoutARouteHaveNoMismatchToScore() {
+        RoadEdge a = segment(10, 0);
+        List<MatchedPoint> points = List.of(new MatchedPoint(fix(2, 2, 30, 2, 10), 0, Strategy.AV,
+                MatchStatus.MATCHED, 1, a, a.first(), a.second(), 1, 2, 0, 0, 0, 0, null));
+        assertNull(judge.routeMismatch(points, nearest(points)));
+    }
+
+    private int[] nearest(List<MatchedPoint> points) {
+        int[] out = new int[10];
+        java.util.Arrays.fill(out, -1);
+        for (MatchedPoint p : points) {
+            out[p.fix().index()] = judge.nearestTrueSegment(p.fix());
+        }
+        return out;
     }
 }
