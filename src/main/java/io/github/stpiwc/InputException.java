@@ -26,7 +26,9 @@ public final class InputException extends RuntimeException {
         /** Skipping unreadable rows ({@code TripOptions.skipBadRows}). */
         SKIP_BAD_ROWS(" (or skip bad rows: TripOptions.skipBadRows)"),
         /** Reading with the road profile {@code ALL}, which keeps every highway. */
-        PROFILE_ALL(" (try the road profile ALL)");
+        PROFILE_ALL(" (try the road profile ALL)"),
+        /** Naming the columns the reader does not know ({@code TripOptions.columns}). */
+        NAME_COLUMNS(" (or name the columns: TripOptions.columns)");
 
         private final String words;
 

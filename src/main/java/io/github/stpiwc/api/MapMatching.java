@@ -20,8 +20,10 @@ import java.io.InputStream;
 import java.nio.file.Path;
 import java.util.Collection;
 import java.util.EnumMap;
+import java.util.EnumSet;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 
 /**
  * The library's way in: load a road network, read a trip, build the matcher of a strategy, and
@@ -67,6 +69,48 @@ public final class MapMatching {
         return new TripReader(options).read(file);
     }
 
+    /**
+     * Reads every trip of a file (a CSV split by its trip column gives several), of a folder (every
+     * {@code .csv} and {@code .gpx} in it), or of a stream.
+     *
+     * @throws io.github.stpiwc.InputException naming file, line and problem when one cannot be read
+     */
+    public static List<Trajectory> readTrips(Path fileOrFolder, TripOptions options) {
+        return new TripReader(options).readAll(fileOrFolder);
+    }
+
+    /** Reads every trip of a stream, as {@link #readTrips(Path, TripOptions)}; {@code name} names it in messages. */
+    public static List<Trajectory> readTrips(InputStream in, String name, TripOptions options) {
+        return new TripReader(options).readAll(in, name);
+    }
+
+    /**
+     * Which of the strategies asked can match a trip, and why the others cannot: too few fixes
+     * ({@link Strategy#minFixes()}), or no times for a strategy that needs them.
+     *
+     * @param run     the strategies that can match it, in strategy order
+     * @param skipped per strategy that cannot, the reason in one line
+     */
+    public record Applicable(Set<Strategy> run, Map<Strategy, String> skipped) {
+    }
+
+    /** The strategies of {@code asked} that can match the trip. */
+    public static Applicable applicable(Trajectory trip, Collection<Strategy> asked) {
+        Set<Strategy> run = EnumSet.noneOf(Strategy.class);
+        Map<Strategy, String> skipped = new EnumMap<>(Strategy.class);
+        for (Strategy s : asked) {
+            if (trip.size() < s.minFixes()) {
+                skipped.put(s, trip.size() + " point" + (trip.size() == 1 ? "" : "s") + ", fewer than the "
+                        + s.minFixes() + " it needs");
+            } else if (s.needsTime() && !trip.timed()) {
+                skipped.put(s, "the trip has no times, which the STP window needs (TP and nearest match it)");
+            } else {
+                run.add(s);
+            }
+        }
+        return new Applicable(run, skipped);
+    }
+
     /** A fresh matcher of a strategy for one trip, on a network, with the parameters. */
     public static Matcher matcher(RoadNetwork network, Strategy strategy, MatchOptions options) {
         return switch (strategy) {
@@ -110,6 +154,12 @@ public final class MapMatching {
         int need = 1;
         for (Strategy s : strategies) {
             need = Math.max(need, s.minFixes());
+        }
+        for (Strategy s : strategies) {
+            if (s.needsTime() && !t.timed() && t.size() >= need) {
+                throw new TripTooShortException(t.source() + ": no times: nothing to match for " + s
+                        + " (the STP window needs the time of every fix; TP and nearest match a trip without times)");
+            }
         }
         if (t.size() < need) {
             throw new TripTooShortException(t.source() + ": " + t.size() + " point" + (t.size() == 1 ? "" : "s")

@@ -48,7 +48,8 @@ final class Defaults implements IDefaultValueProvider {
             new Flag("--tp-detour", "detourFactor", () -> DEFAULTS.tp().detourFactor()),
             new Flag("--tp-min-move", "minMoveM", () -> DEFAULTS.tp().minMoveM()),
             new Flag("--speed-unit", "speedUnit", () -> TripOptions.defaults().speedUnit()),
-            new Flag("--zone", "zone", () -> TripOptions.defaults().zone()));
+            new Flag("--zone", "zone", () -> TripOptions.defaults().zone()),
+            new Flag("--time-unit", "epochUnit", () -> TripOptions.defaults().epochUnit()));
 
     @Override
     public String defaultValue(ArgSpec arg) {

@@ -90,6 +90,7 @@ public final class Main implements Runnable {
                 case NONE -> "";
                 case SKIP_BAD_ROWS -> " (or use --skip-bad-rows)";
                 case PROFILE_ALL -> " (try --profile all)";
+                case NAME_COLUMNS -> " (or name it with --lat-column, --lon-column)";
             });
         }
         if (e instanceof OutputException || e instanceof TripTooShortException) {

@@ -21,7 +21,18 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
+import io.github.stpiwc.api.MatchOptions;
+import io.github.stpiwc.api.TripTooShortException;
 import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.Set;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import me.tongfei.progressbar.ProgressBar;
+import me.tongfei.progressbar.ProgressBarBuilder;
+import me.tongfei.progressbar.ProgressBarStyle;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -56,10 +67,16 @@ final class MatchCommand implements Callable<Integer> {
             description = "OSM XML road map, .osm or .osm.gz (default: ${DEFAULT-VALUE}).")
     Path osm = SAMPLE_OSM;
 
-    @Option(names = "--trip", paramLabel = "FILE",
-            description = "The trip: MATLAB Mobile CSV export, plain CSV (timestamp, latitude, longitude[, speed]) "
-                    + "or GPX track (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--trip", paramLabel = "FILE|DIR|-",
+            description = "The trips: a MATLAB Mobile CSV export, a plain CSV (latitude, longitude[, timestamp]"
+                    + "[, speed][, trip column]) or a GPX track; a folder (every .csv and .gpx in it); or - for "
+                    + "standard input. A column named track_id, trip_id, trip, vehicle_id or id (or --trip-column) "
+                    + "splits a file into trips (default: ${DEFAULT-VALUE}).")
     Path trip = SAMPLE_TRIP;
+
+    @Option(names = "--threads", paramLabel = "N",
+            description = "Trips matched at once (default: the machine's cores, ${DEFAULT-VALUE}).")
+    int threads = Runtime.getRuntime().availableProcessors();
 
     @Option(names = "--out", paramLabel = "DIR", defaultValue = "gpx-out",
             description = "Output folder, created if missing (default: ${DEFAULT-VALUE}).")
@@ -76,57 +93,91 @@ final class MatchCommand implements Callable<Integer> {
     @Mixin
     MatchingOptions matching;
 
+    /** One trip to match: the strategies that can match it, and its results once matched. */
+    private record Job(Trajectory trip, Set<Strategy> strategies, Map<Strategy, MatchResult> results) {
+    }
+
     @Override
     public Integer call() throws IOException {
         PrintWriter stdout = spec.commandLine().getOut();
+        PrintWriter stderr = spec.commandLine().getErr();
         ParseResult given = spec.commandLine().getParseResult();
         if (given.hasMatchedOption("--osm") != given.hasMatchedOption("--trip")) {
             throw new ParameterException(spec.commandLine(), "give both --osm and --trip, or neither to match the "
                     + "bundled sample (" + SAMPLE_OSM + ", " + SAMPLE_TRIP + ")");
+        }
+        if (threads < 1) {
+            throw new ParameterException(spec.commandLine(), "--threads must be at least 1, got " + threads);
         }
         var options = matching.matchOptions();
         var variants = matching.variantSet();
         var tripOptions = matching.tripOptions();
         var profile = matching.roadProfile();
         try (OutputDirectory dir = OutputDirectory.open(out, LocalDateTime.now())) {
-            Trajectory t = MapMatching.readTrip(trip, tripOptions);
-            MapMatching.requireMatchable(t, variants);
+            List<Trajectory> trips = trip.toString().equals("-")
+                    ? MapMatching.readTrips(System.in, "-", tripOptions) : MapMatching.readTrips(trip, tripOptions);
+            if (html != null && trips.size() > 1) {
+                throw new ParameterException(spec.commandLine(), "--html draws one trip; " + trip + " holds "
+                        + trips.size());
+            }
+            List<Job> jobs = plan(trips, variants, stderr);
             LoadedNetwork loaded = MapMatching.loadNetwork(osm, profile);
             RoadNetwork network = loaded.network();
-            Map<Strategy, MatchResult> results = MapMatching.match(network, t, variants, options);
+            jobs = matchAll(jobs, network, options);
+            boolean many = trips.size() > 1;
             int files = 0;
-            if (!noGpx) {
-                for (MatchResult r : results.values()) {
-                    for (MatchedPoint p : r.points()) {
-                        if (p.isMatched()) {
-                            GpxWriter.write(dir.stage(GpxWriter.fileName(dir.stamp(), p)), p);
-                            files++;
+            List<String> written = new ArrayList<>();
+            Set<String> folders = new HashSet<>();
+            List<MatchesCsv.Trip> table = new ArrayList<>();
+            for (Job j : jobs) {
+                String prefix = many ? folderOf(j.trip().name(), folders) + "/" : "";
+                if (!noGpx) {
+                    for (MatchResult r : j.results().values()) {
+                        for (MatchedPoint p : r.points()) {
+                            if (p.isMatched()) {
+                                GpxWriter.write(dir.stage(prefix + GpxWriter.fileName(dir.stamp(), p)), p);
+                                files++;
+                            }
                         }
                     }
                 }
+                for (String name : writeRoutes(dir, prefix, j.results(), network)) {
+                    if (!many) {
+                        written.add(name);
+                    }
+                }
+                table.add(new MatchesCsv.Trip(j.trip().name(), j.results().values()));
             }
-            MatchesCsv.write(dir.stage("matches.csv"), results.values());
-            List<String> written = new ArrayList<>(List.of("matches.csv"));
-            written.addAll(writeRoutes(dir, results, network));
+            MatchesCsv.write(dir.stage("matches.csv"), table);
+            written.add(0, "matches.csv");
+            if (many) {
+                written.add("one folder per trip with its route files");
+            }
             dir.commit();
             OsmLoadReport load = loaded.report();
             stdout.printf(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways kept, %d cut at "
                             + "missing nodes, %d without two known nodes)%n", osm, load.segments(), load.roadNodes(),
                     profile.cliName(), load.waysKept(), load.waysSeen(), load.waysCut(), load.waysWithoutNodes());
-            stdout.printf(Locale.ROOT, "trip %s: %d points%s%n", trip, t.size(),
-                    t.skippedRows() > 0 ? ", " + t.skippedRows() + " bad rows skipped" : "");
-            for (MatchResult r : results.values()) {
-                stdout.println(summaryLine(r, network));
+            for (Job j : jobs) {
+                Trajectory t = j.trip();
+                stdout.printf(Locale.ROOT, "trip %s%s: %d points%s (%s)%n", many ? t.name() + " of " : "",
+                        t.source(), t.size(), t.skippedRows() > 0 ? ", " + t.skippedRows() + " bad rows skipped" : "",
+                        t.readAs().isEmpty() ? "read as given" : t.readAs());
+                for (MatchResult r : j.results().values()) {
+                    stdout.println((many ? "  " : "") + summaryLine(r, network));
+                }
             }
             stdout.printf(Locale.ROOT, "wrote %s%s to %s (the latest run is also %s)%n",
                     files > 0 ? files + " GPX files, " : "", String.join(", ", written), dir.runFolder(),
                     out.resolve(OutputDirectory.LATEST));
-            boolean anyMatched = results.values().stream().anyMatch(r -> r.matched() > 0);
+            boolean anyMatched = jobs.stream().flatMap(j -> j.results().values().stream()).anyMatch(r -> r.matched() > 0);
             if (!anyMatched) {
-                warnNoMatch(spec.commandLine().getErr(), t, network);
+                warnNoMatch(stderr, trips, network);
             }
             if (html != null) {
-                writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), network, t, results, null));
+                Job j = jobs.get(0);
+                writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), network, j.trip(), j.results(),
+                        null));
             }
             return anyMatched ? ExitCodes.OK : ExitCodes.NO_MATCH;
         } catch (IOException e) {
@@ -135,12 +186,126 @@ final class MatchCommand implements Callable<Integer> {
     }
 
     /**
+     * The strategies each trip can be matched with. A strategy that needs times is skipped for a trip
+     * without them, said in one line; a trip too short for the strategies asked is skipped whole.
+     *
+     * @throws TripTooShortException when no trip is left to match
+     */
+    private List<Job> plan(List<Trajectory> trips, Set<Strategy> asked, PrintWriter stderr) {
+        List<Job> jobs = new ArrayList<>();
+        TripTooShortException firstRefusal = null;
+        for (Trajectory t : trips) {
+            for (String w : t.warnings()) {
+                stderr.printf(Locale.ROOT, "stp-iwc: warning: %s%s: %s%n", t.source(),
+                        trips.size() > 1 ? " (trip " + t.name() + ")" : "", w);
+            }
+            try {
+                MapMatching.requireMatchable(t, asked.stream().filter(s -> !s.needsTime() || t.timed()).toList());
+            } catch (TripTooShortException e) {
+                firstRefusal = firstRefusal == null ? e : firstRefusal;
+                if (trips.size() > 1) {
+                    stderr.printf(Locale.ROOT, "stp-iwc: warning: trip %s skipped: %s%n", t.name(), e.getMessage());
+                }
+                continue;
+            }
+            MapMatching.Applicable a = MapMatching.applicable(t, asked);
+            for (Map.Entry<Strategy, String> skip : a.skipped().entrySet()) {
+                stderr.printf(Locale.ROOT, "stp-iwc: %s skipped for trip %s: %s%n", skip.getKey(), t.name(),
+                        skip.getValue());
+            }
+            if (a.run().isEmpty()) {
+                firstRefusal = firstRefusal == null ? new TripTooShortException(t.source() + ": nothing to match with "
+                        + asked + ": " + a.skipped().values().iterator().next()) : firstRefusal;
+                continue;
+            }
+            jobs.add(new Job(t, a.run(), Map.of()));
+        }
+        stderr.flush();
+        if (jobs.isEmpty()) {
+            throw firstRefusal != null ? firstRefusal
+                    : new TripTooShortException(trip + ": no trip to match");
+        }
+        return jobs;
+    }
+
+    /** Matches every trip, {@link #threads} at once, with a progress bar for many trips on a console. */
+    private List<Job> matchAll(List<Job> jobs, RoadNetwork network, MatchOptions options) {
+        if (jobs.size() == 1 || threads == 1) {
+            List<Job> done = new ArrayList<>();
+            try (ProgressBar bar = progressBar(jobs.size())) {
+                for (Job j : jobs) {
+                    done.add(new Job(j.trip(), j.strategies(), MapMatching.match(network, j.trip(), j.strategies(),
+                            options)));
+                    step(bar);
+                }
+            }
+            return done;
+        }
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, jobs.size()));
+        try (ProgressBar bar = progressBar(jobs.size())) {
+            List<Future<Job>> futures = new ArrayList<>();
+            for (Job j : jobs) {
+                futures.add(pool.submit(() -> {
+                    Job d = new Job(j.trip(), j.strategies(), MapMatching.match(network, j.trip(), j.strategies(),
+                            options));
+                    step(bar);
+                    return d;
+                }));
+            }
+            List<Job> done = new ArrayList<>();
+            for (Future<Job> f : futures) {
+                done.add(f.get());
+            }
+            return done;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while matching", e);
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof RuntimeException re) {
+                throw re;
+            }
+            throw new IllegalStateException(e.getCause());
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    private static void step(ProgressBar bar) {
+        if (bar != null) {
+            synchronized (bar) {
+                bar.step();
+            }
+        }
+    }
+
+    private static ProgressBar progressBar(int total) {
+        if (System.console() == null || total < 2) {
+            return null;
+        }
+        return new ProgressBarBuilder().setTaskName("trips").setInitialMax(total)
+                .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(250).build();
+    }
+
+    /** A folder name for a trip: its name with characters unsafe in file names replaced, made unique. */
+    static String folderOf(String tripName, Set<String> taken) {
+        String base = tripName.replaceAll("[^A-Za-z0-9._-]", "_");
+        if (base.isEmpty() || base.startsWith(".")) {
+            base = "trip" + base;
+        }
+        String name = base;
+        for (int k = 2; !taken.add(name); k++) {
+            name = base + "_" + k;
+        }
+        return name;
+    }
+
+    /**
      * Writes the route files: for the strategies with a path {@code route.csv}, {@code route.geojson}
      * and {@code <variant>_route.gpx}; for the others {@code <variant>_snapped.gpx}.
      *
      * @return the names written
      */
-    private static List<String> writeRoutes(OutputDirectory dir, Map<Strategy, MatchResult> results,
+    private static List<String> writeRoutes(OutputDirectory dir, String prefix, Map<Strategy, MatchResult> results,
                                             RoadNetwork network) throws IOException {
         List<String> names = new ArrayList<>();
         List<Route> routes = new ArrayList<>();
@@ -151,17 +316,17 @@ final class MatchCommand implements Callable<Integer> {
                 routes.add(route);
                 withRoute.add(r);
                 String name = r.strategy().code() + "_route.gpx";
-                RouteFiles.writeGpx(dir.stage(name), route, r, network);
+                RouteFiles.writeGpx(dir.stage(prefix + name), route, r, network);
                 names.add(name);
             } else {
                 String name = r.strategy().code() + "_snapped.gpx";
-                RouteFiles.writeGpx(dir.stage(name), null, r, network);
+                RouteFiles.writeGpx(dir.stage(prefix + name), null, r, network);
                 names.add(name);
             }
         }
         if (!routes.isEmpty()) {
-            RouteFiles.writeCsv(dir.stage("route.csv"), routes, network);
-            RouteFiles.writeGeoJson(dir.stage("route.geojson"), routes, withRoute, network);
+            RouteFiles.writeCsv(dir.stage(prefix + "route.csv"), routes, network);
+            RouteFiles.writeGeoJson(dir.stage(prefix + "route.geojson"), routes, withRoute, network);
             names.add(0, "route.geojson");
             names.add(0, "route.csv");
         }
@@ -172,8 +337,11 @@ final class MatchCommand implements Callable<Integer> {
      * Says on stderr that no strategy matched a single point, and when the trip lies wholly outside
      * the map's roads, both extents: the map is then most likely not the trip's.
      */
-    private void warnNoMatch(PrintWriter err, Trajectory t, RoadNetwork network) {
-        Envelope tripBox = t.extent();
+    private void warnNoMatch(PrintWriter err, List<Trajectory> trips, RoadNetwork network) {
+        Envelope tripBox = new Envelope();
+        for (Trajectory t : trips) {
+            tripBox.expandToInclude(t.extent());
+        }
         Envelope roadBox = network.extent();
         if (!tripBox.intersects(roadBox)) {
             err.printf(Locale.ROOT, "stp-iwc: warning: no point matched: trip %s (lat %.4f..%.4f, lon %.4f..%.4f) lies "

@@ -8,6 +8,7 @@ import io.github.stpiwc.osm.RoadProfile;
 import io.github.stpiwc.stp.CandidateRule;
 import io.github.stpiwc.stp.StpParameters;
 import io.github.stpiwc.tp.TpParameters;
+import io.github.stpiwc.trajectory.EpochUnit;
 import io.github.stpiwc.trajectory.SpeedUnit;
 import io.github.stpiwc.trajectory.TripOptions;
 import java.time.DateTimeException;
@@ -133,6 +134,34 @@ final class MatchingOptions {
             description = "Unit of the speed column of a plain CSV trip: mps (m/s, default) or kmh (km/h).")
     SpeedUnit speedUnit;
 
+    @Option(names = "--time-unit", paramLabel = "auto|s|ms|us|ns",
+            description = "Unit of epoch timestamps: auto (told by magnitude: seconds below 10^11, then "
+                    + "milliseconds, microseconds, nanoseconds; default), s, ms, us or ns.")
+    EpochUnit timeUnit;
+
+    @Option(names = "--trip-column", paramLabel = "NAME",
+            description = "The CSV column that says which trip a row belongs to (default: the first of track_id, "
+                    + "trip_id, trip, vehicle_id, id that the header has; none: one trip per file).")
+    String tripColumn;
+
+    @Option(names = "--lat-column", paramLabel = "NAME",
+            description = "The latitude column of a CSV trip, in degrees (default: latitude or lat).")
+    String latColumn;
+
+    @Option(names = "--lon-column", paramLabel = "NAME",
+            description = "The longitude column of a CSV trip, in degrees (default: longitude, lon, lng or long).")
+    String lonColumn;
+
+    @Option(names = "--time-column", paramLabel = "NAME",
+            description = "The time column of a CSV trip (default: timestamp, time or datetime; a trip without one is "
+                    + "matched by TP and nearest only).")
+    String timeColumn;
+
+    @Option(names = "--speed-column", paramLabel = "NAME",
+            description = "The speed column of a CSV trip (default: speed, or speed_mps/speed_kmh and the like, whose "
+                    + "name sets the unit; else --speed-unit).")
+    String speedColumn;
+
     @Option(names = "--skip-bad-rows",
             description = "Skip trip rows that cannot be read (and report how many) instead of stopping at the first.")
     boolean skipBadRows;
@@ -176,7 +205,8 @@ final class MatchingOptions {
     }
 
     TripOptions tripOptions() {
-        return new TripOptions(speedUnit, skipBadRows, zone);
+        return new TripOptions(speedUnit, skipBadRows, zone, timeUnit,
+                new TripOptions.Columns(latColumn, lonColumn, timeColumn, speedColumn, tripColumn));
     }
 
     /** 0, 1, 2 or full. */

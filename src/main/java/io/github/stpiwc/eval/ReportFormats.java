@@ -133,7 +133,7 @@ public final class ReportFormats {
             for (PointScore p : report.points()) {
                 boolean m = p.segment() != null;
                 out.printRecord(p.track(), p.matcher(), p.fix().index(),
-                        DateTimeFormatter.ISO_INSTANT.format(p.fix().time()),
+                        p.fix().hasTime() ? DateTimeFormatter.ISO_INSTANT.format(p.fix().time()) : "",
                         String.format(Locale.ROOT, "%.7f", p.fix().latDeg()),
                         String.format(Locale.ROOT, "%.7f", p.fix().lonDeg()), p.score().value(),
                         m ? p.segment().wayId() : "", m ? p.segment().segmentIndex() : "",

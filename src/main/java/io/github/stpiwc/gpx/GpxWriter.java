@@ -65,7 +65,9 @@ public final class GpxWriter {
             x.writeStartElement("wpt");
             x.writeAttribute("lat", coordinate(p.fix().latDeg()));
             x.writeAttribute("lon", coordinate(p.fix().lonDeg()));
-            element(x, "time", DateTimeFormatter.ISO_INSTANT.format(p.fix().time()));
+            if (p.fix().hasTime()) {
+                element(x, "time", DateTimeFormatter.ISO_INSTANT.format(p.fix().time()));
+            }
             element(x, "name", "3");
             element(x, "desc", "trajectory point " + p.fix().index());
             x.writeEndElement();

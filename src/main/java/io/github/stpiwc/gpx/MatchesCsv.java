@@ -10,6 +10,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.format.DateTimeFormatter;
 import java.util.Collection;
+import java.util.List;
 import java.util.Locale;
 import org.apache.commons.csv.CSVFormat;
 import org.apache.commons.csv.CSVPrinter;
@@ -25,7 +26,7 @@ public final class MatchesCsv {
     /** The columns, in order: the one definition the writer and every reader of the table use. */
     public enum Column {
         INDEX, TIMESTAMP, LAT, LON, VARIANT, CANDIDATES, WAY_ID, SEGMENT_INDEX, SOURCE_NODE, TARGET_NODE, WEIGHT,
-        D_M, A_RAD, B_RAD, W_D, STATUS, SNAP_LAT, SNAP_LON, OFFSET_M, NAME, HIGHWAY;
+        D_M, A_RAD, B_RAD, W_D, STATUS, SNAP_LAT, SNAP_LON, OFFSET_M, NAME, HIGHWAY, TRIP;
 
         /** The name in the header. */
         public String header() {
@@ -53,28 +54,48 @@ public final class MatchesCsv {
     private MatchesCsv() {
     }
 
-    /** Writes the rows of every result, variant after variant. */
-    public static void write(Path file, Collection<MatchResult> results) throws IOException {
+    /**
+     * One trip's results, as the table lists them.
+     *
+     * @param name    the trip's name, in the {@code trip} column
+     * @param results its results, variant after variant
+     */
+    public record Trip(String name, Collection<MatchResult> results) {
+    }
+
+    /** Writes the rows of every result of one trip, variant after variant. */
+    public static void write(Path file, String trip, Collection<MatchResult> results) throws IOException {
+        write(file, List.of(new Trip(trip, results)));
+    }
+
+    /** Writes the rows of every trip, trip after trip, each variant after variant. */
+    public static void write(Path file, List<Trip> trips) throws IOException {
         try (Writer w = Files.newBufferedWriter(file, StandardCharsets.UTF_8);
              CSVPrinter out = new CSVPrinter(w, CSVFormat.DEFAULT.builder().setHeader(HEADER)
                      .setRecordSeparator('\n').get())) {
-            for (MatchResult r : results) {
-                for (MatchedPoint p : r.points()) {
-                    boolean m = p.isMatched();
-                    SnappedPosition s = SnappedPosition.of(p);
-                    out.printRecord(p.fix().index(), DateTimeFormatter.ISO_INSTANT.format(p.fix().time()),
-                            GpxWriter.coordinate(p.fix().latDeg()), GpxWriter.coordinate(p.fix().lonDeg()),
-                            p.strategy().code(), p.candidates(),
-                            m ? p.segment().wayId() : "", m ? p.segment().segmentIndex() : "",
-                            m ? p.source().osmId() : "", m ? p.target().osmId() : "",
-                            number(p.score()), number(p.distanceM()), number(p.aRad()), number(p.bRad()),
-                            number(p.distanceWeight()), p.status().name().toLowerCase(Locale.ROOT),
-                            m ? RouteFiles.snapped(s.latDeg()) : "", m ? RouteFiles.snapped(s.lonDeg()) : "",
-                            m ? String.format(Locale.ROOT, "%.3f", s.offsetM()) : "", m ? p.segment().name() : "",
-                            m ? p.segment().highway() : "");
+            for (Trip t : trips) {
+                for (MatchResult r : t.results()) {
+                    for (MatchedPoint p : r.points()) {
+                        out.printRecord(row(p, t.name()));
+                    }
                 }
             }
         }
+    }
+
+    private static Object[] row(MatchedPoint p, String trip) {
+        boolean m = p.isMatched();
+        SnappedPosition s = SnappedPosition.of(p);
+        return new Object[] {p.fix().index(), p.fix().hasTime() ? DateTimeFormatter.ISO_INSTANT.format(p.fix().time()) : "",
+            GpxWriter.coordinate(p.fix().latDeg()), GpxWriter.coordinate(p.fix().lonDeg()),
+            p.strategy().code(), p.candidates(),
+            m ? p.segment().wayId() : "", m ? p.segment().segmentIndex() : "",
+            m ? p.source().osmId() : "", m ? p.target().osmId() : "",
+            number(p.score()), number(p.distanceM()), number(p.aRad()), number(p.bRad()),
+            number(p.distanceWeight()), p.status().name().toLowerCase(Locale.ROOT),
+            m ? RouteFiles.snapped(s.latDeg()) : "", m ? RouteFiles.snapped(s.lonDeg()) : "",
+            m ? String.format(Locale.ROOT, "%.3f", s.offsetM()) : "", m ? p.segment().name() : "",
+            m ? p.segment().highway() : "", trip};
     }
 
     private static String number(double v) {

@@ -84,8 +84,10 @@ public final class RouteFiles {
                     g.writeStringField("variant", r.strategy().code());
                     g.writeNumberField("part", p.number());
                     g.writeNumberField("length_m", Math.round(p.lengthM(network) * 100) / 100.0);
-                    g.writeStringField("start", DateTimeFormatter.ISO_INSTANT.format(p.start()));
-                    g.writeStringField("end", DateTimeFormatter.ISO_INSTANT.format(p.end()));
+                    if (p.start() != null && p.end() != null) {
+                        g.writeStringField("start", DateTimeFormatter.ISO_INSTANT.format(p.start()));
+                        g.writeStringField("end", DateTimeFormatter.ISO_INSTANT.format(p.end()));
+                    }
                     g.writeNumberField("first_point", p.firstPoint());
                     g.writeNumberField("last_point", p.lastPoint());
                     g.writeEndObject();
@@ -120,7 +122,9 @@ public final class RouteFiles {
                     g.writeObjectFieldStart("properties");
                     g.writeStringField("variant", res.strategy().code());
                     g.writeNumberField("point", m.fix().index());
-                    g.writeStringField("time", DateTimeFormatter.ISO_INSTANT.format(m.fix().time()));
+                    if (m.fix().hasTime()) {
+                        g.writeStringField("time", DateTimeFormatter.ISO_INSTANT.format(m.fix().time()));
+                    }
                     g.writeNumberField("way_id", m.segment().wayId());
                     g.writeNumberField("segment_index", m.segment().segmentIndex());
                     g.writeNumberField("offset_m", Math.round(s.offsetM() * 100) / 100.0);
@@ -198,7 +202,9 @@ public final class RouteFiles {
                 x.writeStartElement("trkpt");
                 x.writeAttribute("lat", snapped(s.latDeg()));
                 x.writeAttribute("lon", snapped(s.lonDeg()));
-                element(x, "time", DateTimeFormatter.ISO_INSTANT.format(m.fix().time()));
+                if (m.fix().hasTime()) {
+                    element(x, "time", DateTimeFormatter.ISO_INSTANT.format(m.fix().time()));
+                }
                 element(x, "name", Integer.toString(m.fix().index()));
                 x.writeEndElement();
             }

@@ -7,6 +7,7 @@ import java.time.Instant;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Objects;
 
 /**
  * The road a strategy with a path drove over a trip: its matches' route legs joined, in parts
@@ -30,8 +31,8 @@ public record Route(Strategy strategy, List<Part> parts) {
      * @param driven     directed segments in travel order ({@link RouteLeg}'s encoding)
      * @param firstPoint index of its first matched fix
      * @param lastPoint  index of its last matched fix
-     * @param start      time of its first matched fix
-     * @param end        time of its last matched fix
+     * @param start      time of its first matched fix; null for a trip without times
+     * @param end        time of its last matched fix; null for a trip without times
      */
     public record Part(int number, int[] driven, int firstPoint, int lastPoint, Instant start, Instant end) {
 
@@ -71,8 +72,8 @@ public record Route(Strategy strategy, List<Part> parts) {
         @Override
         public boolean equals(Object o) {
             return o instanceof Part p && p.number == number && Arrays.equals(p.driven, driven)
-                    && p.firstPoint == firstPoint && p.lastPoint == lastPoint && p.start.equals(start)
-                    && p.end.equals(end);
+                    && p.firstPoint == firstPoint && p.lastPoint == lastPoint && Objects.equals(p.start, start)
+                    && Objects.equals(p.end, end);
         }
 
         @Override

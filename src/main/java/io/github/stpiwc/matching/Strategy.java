@@ -36,6 +36,14 @@ public enum Strategy {
     }
 
     /**
+     * Whether the strategy needs the time of every fix: the thesis's variants do (the STP window is
+     * a space-time cone); TP and nearest-road match a trace recorded without times.
+     */
+    public boolean needsTime() {
+        return minFixes == 3;
+    }
+
+    /**
      * The fewest fixes a trip needs for this strategy to match any: 3 for the thesis's variants,
      * whose window of two fixes matches the third; 1 for the others.
      */

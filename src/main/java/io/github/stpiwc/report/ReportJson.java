@@ -119,7 +119,11 @@ final class ReportJson {
         g.writeEndArray();
         g.writeArrayFieldStart("time");
         for (GpsFix p : in.trip().fixes()) {
-            g.writeString(DateTimeFormatter.ISO_INSTANT.format(p.time()));
+            if (p.hasTime()) {
+                g.writeString(DateTimeFormatter.ISO_INSTANT.format(p.time()));
+            } else {
+                g.writeNull();
+            }
         }
         g.writeEndArray();
         g.writeArrayFieldStart("latDeg");

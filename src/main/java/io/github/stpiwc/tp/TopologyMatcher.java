@@ -247,9 +247,15 @@ public final class TopologyMatcher implements Matcher {
         }
     }
 
-    /** {@link TpProbabilities#reachableM} of two fixes, with L of their STP window. */
+    /**
+     * {@link TpProbabilities#reachableM} of two fixes, with L of their STP window; for fixes without
+     * times, whose gap is unknown, the detour bound on the straight distance alone.
+     */
     private double reachableM(GpsFix a, GpsFix b, double straightM) {
         double dt = a.secondsTo(b);
+        if (Double.isNaN(dt)) {
+            return probabilities.reachableM(stp.minDistanceM(), Double.POSITIVE_INFINITY, straightM);
+        }
         if (!(dt > 0)) {
             return probabilities.reachableM(stp.minDistanceM(), 0, straightM);
         }

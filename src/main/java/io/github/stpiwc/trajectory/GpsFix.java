@@ -8,7 +8,8 @@ import java.time.Instant;
  * receiver reported.
  *
  * @param index    position in the trajectory, from 0
- * @param time     the instant of the fix
+ * @param time     the instant of the fix; {@code null} for a trace recorded without times (only TP
+ *                 and nearest-road match such a trip)
  * @param latDeg   latitude [deg], in [-90, 90]
  * @param lonDeg   longitude [deg], in [-180, 180]
  * @param speedMps reported speed [m/s]; {@code NaN} when unknown
@@ -23,8 +24,19 @@ public record GpsFix(int index, Instant time, double latDeg, double lonDeg, doub
         }
     }
 
-    /** Seconds from this fix to a later one (negative when {@code later} is earlier) [s]. */
+    /** Whether the fix has a time. */
+    public boolean hasTime() {
+        return time != null;
+    }
+
+    /**
+     * Seconds from this fix to a later one (negative when {@code later} is earlier) [s]; NaN when
+     * either has no time.
+     */
     public double secondsTo(GpsFix later) {
+        if (time == null || later.time == null) {
+            return Double.NaN;
+        }
         long s = later.time.getEpochSecond() - time.getEpochSecond();
         int n = later.time.getNano() - time.getNano();
         return s + n / 1e9;

@@ -16,7 +16,8 @@ import org.xml.sax.helpers.DefaultHandler;
 
 /**
  * Reads the track points ({@code <trkpt>}) of a GPX 1.0 or 1.1 file as a trip: {@code lat},
- * {@code lon}, {@code <time>} (required: the STP window needs time) and {@code <speed>} (m/s,
+ * {@code lon}, {@code <time>} (in every point or in none: a track without times is matched by TP and
+ * nearest-road only) and {@code <speed>} (m/s,
  * GPX 1.0's element or a 1.1 extension of that name) when present.
  */
 final class GpxTripReader {
@@ -33,6 +34,8 @@ final class GpxTripReader {
         }
         List<GpsFix> fixes = new ArrayList<>();
         int[] skipped = {0};
+        int[] untimed = {0};
+        long[] untimedAt = {0, 0};
         DefaultHandler handler = new DefaultHandler() {
             private Locator locator;
             private boolean inPoint;
@@ -123,8 +126,12 @@ final class GpxTripReader {
                     }
                     case "trkpt" -> {
                         inPoint = false;
+                        if (problem == null && time == null && untimed[0] == 0) {
+                            untimedAt[0] = line;
+                            untimedAt[1] = column;
+                        }
                         if (problem == null && time == null) {
-                            problem = "<trkpt> without <time> (the STP window needs the time of every fix)";
+                            untimed[0]++;
                         }
                         if (problem != null) {
                             if (!options.skipBadRows()) {
@@ -154,7 +161,26 @@ final class GpxTripReader {
         } catch (SAXException | IOException e) {
             throw new InputException(file, 0, 0, "not a GPX file: " + OsmReader.describe(e.getMessage()), e);
         }
-        return new Trajectory(file, fixes, skipped[0]);
+        String name = file.getFileName() == null ? file.toString() : file.getFileName().toString();
+        if (untimed[0] == fixes.size() && !fixes.isEmpty()) {
+            return new Trajectory(file, name, fixes, skipped[0], "GPX <trkpt>; no times",
+                    List.of("no <time> in the track: only TP and nearest-road match a trip without times"));
+        }
+        if (untimed[0] > 0) {
+            String problem = "<trkpt> without <time>, where " + (fixes.size() - untimed[0])
+                    + " other points have one";
+            if (!options.skipBadRows()) {
+                throw new InputException(file, untimedAt[0], untimedAt[1], problem, InputException.Remedy.SKIP_BAD_ROWS);
+            }
+            List<GpsFix> timed = new ArrayList<>();
+            for (GpsFix f : fixes) {
+                if (f.hasTime()) {
+                    timed.add(new GpsFix(timed.size(), f.time(), f.latDeg(), f.lonDeg(), f.speedMps(), f.line()));
+                }
+            }
+            return new Trajectory(file, name, timed, skipped[0] + untimed[0], "GPX <trkpt>; times as given", List.of());
+        }
+        return new Trajectory(file, name, fixes, skipped[0], "GPX <trkpt>; times as given", List.of());
     }
 
     private static boolean isBlank(byte[] bytes) {

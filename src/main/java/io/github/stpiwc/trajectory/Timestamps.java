@@ -52,15 +52,31 @@ public final class Timestamps {
     }
 
     /**
-     * The instant a timestamp names.
+     * The instant a timestamp names, epoch values in seconds.
      *
      * @throws IllegalArgumentException naming the forms accepted when it is none of them
      */
     public static Instant parse(String text, ZoneId zone) {
+        return parse(text, zone, EpochUnit.S);
+    }
+
+    /** Whether a timestamp is an epoch number (in some unit), not a date and time. */
+    public static boolean isEpoch(String text) {
+        return EPOCH.matcher(text.trim()).matches();
+    }
+
+    /**
+     * The instant a timestamp names, epoch values in {@code unit} ({@link EpochUnit#AUTO}: by their
+     * magnitude).
+     *
+     * @throws IllegalArgumentException naming the forms accepted when it is none of them
+     */
+    public static Instant parse(String text, ZoneId zone, EpochUnit unit) {
         String s = text.trim();
         try {
             if (EPOCH.matcher(s).matches()) {
-                BigDecimal seconds = new BigDecimal(s);
+                BigDecimal value = new BigDecimal(s);
+                BigDecimal seconds = unit.of(value).seconds(value);
                 long whole = seconds.setScale(0, java.math.RoundingMode.FLOOR).longValueExact();
                 int nanos = seconds.subtract(BigDecimal.valueOf(whole)).movePointRight(9).intValue();
                 return Instant.ofEpochSecond(whole, nanos);
@@ -82,7 +98,7 @@ public final class Timestamps {
         } catch (DateTimeException | ArithmeticException | NumberFormatException e) {
             // DateTimeException: parsed, but beyond the instants Java can hold (found by fuzzing)
             throw new IllegalArgumentException("unreadable timestamp " + InputException.excerpt(text)
-                    + " (expected ISO-8601 such as 2015-01-01T00:00:01Z, epoch seconds, or MATLAB's "
+                    + " (expected ISO-8601 such as 2015-01-01T00:00:01Z, epoch seconds or milliseconds, or MATLAB's "
                     + "01-gen-2015 00:00:01.000)");
         }
     }

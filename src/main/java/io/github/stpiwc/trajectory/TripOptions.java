@@ -5,14 +5,56 @@ import java.time.ZoneId;
 /**
  * How to read a trip file.
  *
- * @param speedUnit   unit of the speed column of a plain CSV (the MATLAB export is always m/s)
+ * @param speedUnit   unit of a speed column named plainly {@code speed} (a header such as
+ *                    {@code speed_kmh} or {@code speed_mps} says its own; the MATLAB export is m/s)
  * @param skipBadRows skip (and count) rows that cannot be read, instead of failing on the first
  * @param zone        zone of timestamps that carry no offset (the MATLAB export carries none)
+ * @param epochUnit   unit of epoch timestamps, or {@link EpochUnit#AUTO} to tell it by magnitude
+ * @param columns     the columns to read, where their names are not ones the reader knows
  */
-public record TripOptions(SpeedUnit speedUnit, boolean skipBadRows, ZoneId zone) {
+public record TripOptions(SpeedUnit speedUnit, boolean skipBadRows, ZoneId zone, EpochUnit epochUnit,
+                          Columns columns) {
 
-    /** m/s, fail on the first bad row, UTC. */
+    /**
+     * Column names of a CSV trip; {@code null} to find the column by its usual names.
+     *
+     * @param latitude  the latitude column [deg]
+     * @param longitude the longitude column [deg]
+     * @param time      the time column
+     * @param speed     the speed column
+     * @param trip      the column that says which trip a row belongs to, splitting a file into trips
+     */
+    public record Columns(String latitude, String longitude, String time, String speed, String trip) {
+
+        /** Every column found by its usual names. */
+        public static Columns detect() {
+            return new Columns(null, null, null, null, null);
+        }
+    }
+
+    public TripOptions {
+        if (speedUnit == null || zone == null || epochUnit == null || columns == null) {
+            throw new IllegalArgumentException("speedUnit, zone, epochUnit and columns must be given");
+        }
+    }
+
+    /** The same, with epoch units told by magnitude and columns found by name. */
+    public TripOptions(SpeedUnit speedUnit, boolean skipBadRows, ZoneId zone) {
+        this(speedUnit, skipBadRows, zone, EpochUnit.AUTO, Columns.detect());
+    }
+
+    /** m/s, fail on the first bad row, UTC, epoch units by magnitude, columns found by name. */
     public static TripOptions defaults() {
         return new TripOptions(SpeedUnit.MPS, false, ZoneId.of("UTC"));
+    }
+
+    /** The same with other columns. */
+    public TripOptions withColumns(Columns other) {
+        return new TripOptions(speedUnit, skipBadRows, zone, epochUnit, other);
+    }
+
+    /** The same with another epoch unit. */
+    public TripOptions withEpochUnit(EpochUnit other) {
+        return new TripOptions(speedUnit, skipBadRows, zone, other, columns);
     }
 }

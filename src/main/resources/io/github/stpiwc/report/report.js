@@ -545,7 +545,8 @@
 
   function tooltipHtml(p) {
     var speed = pts.speedMps[p];
-    var h = '<b>Point ' + pts.index[p] + '</b> &middot; ' + esc(pts.time[p]) + ' &middot; speed '
+    var when = pts.time[p] === null ? 'no time' : pts.time[p];
+    var h = '<b>Point ' + pts.index[p] + '</b> &middot; ' + esc(when) + ' &middot; speed '
       + (speed === null ? 'unknown' : num(speed, 2) + ' m/s (' + num(speed * 3.6, 1) + ' km/h)')
       + '<br>' + num(pts.latDeg[p], 6) + ', ' + num(pts.lonDeg[p], 6);
     var rows = '';

@@ -18,8 +18,8 @@ class BadTripCliTest {
     @ParameterizedTest(name = "{0} -> exit {1} at ''{2}'': {3}")
     @CsvSource(delimiter = '|', textBlock = """
             empty.csv                            | 3 | 1  | empty file
-            no_latitude_column.csv               | 3 | 1  | no latitude column (columns found: timestamp, lat_deg,
-            no_longitude_column.csv              | 3 | 1  | no longitude column (columns found: timestamp, latitude, x,
+            no_latitude_column.csv               | 3 | 1  | no latitude column (named latitude or lat; columns found: timestamp, lat_deg
+            no_longitude_column.csv              | 3 | 1  | no longitude column (named longitude or lon or lng or long; columns found: timestamp
             text_in_latitude.csv                 | 3 | 4  | latitude 'north' is not a number (or use --skip-bad-rows)
             text_in_last_row_without_newline.csv | 3 | 5  | longitude '12.60x' is not a number
             latitude_out_of_range.csv            | 3 | 3  | latitude 91.5 is outside [-90, 90]
@@ -27,7 +27,7 @@ class BadTripCliTest {
             nan_latitude.csv                     | 3 | 3  | latitude is 'NaN', not a finite number
             infinite_longitude.csv               | 3 | 3  | longitude is 'Infinity', not a finite number
             unparseable_timestamp.csv            | 3 | 3  | unreadable timestamp '2015-13-45T99:00:00Z'
-            timestamp_out_of_range.csv           | 3 | 3  | unreadable timestamp '266333333333333310'
+            timestamp_out_of_range.csv           | 3 | 3  | unreadable timestamp '266333333333333310000000000000'
             latin1_encoding.csv                  | 3 | 3  | not UTF-8 text
             utf8_then_latin1.csv                 | 3 | 5  | not UTF-8 text
             header_only.csv                      | 5 |    | 0 points: nothing to match
