@@ -21,6 +21,8 @@
     <jackson.version>2.23.0</jackson.version>
     <fastdoubleparser.version>2.0.1</fastdoubleparser.version>
     <progressbar.version>0.10.2</progressbar.version>
+    <!-- the PBF format's own protobuf messages (OSM's osmpbf); PbfReader says why this one -->
+    <osmpbf.version>1.6.0</osmpbf.version>
     <junit.version>5.14.2</junit.version>
     <!-- JUnit tags the default test run leaves out; the browser profile runs only the browser tests -->
     <test.excludedGroups>browser</test.excludedGroups>
@@ -75,6 +77,11 @@
       <groupId>ch.randelshofer</groupId>
       <artifactId>fastdoubleparser</artifactId>
       <version>${fastdoubleparser.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.openstreetmap.pbf</groupId>
+      <artifactId>osmpbf</artifactId>
+      <version>${osmpbf.version}</version>
     </dependency>
     <dependency>
       <groupId>me.tongfei</groupId>

@@ -73,15 +73,17 @@ public final class MatchBenchmark {
      *
      * @param mapBytes       size of the map file [bytes]
      * @param loadS          best time to load the map into a network [s]
-     * @param saxOnlyS       best time of a SAX pass over the same file that builds nothing [s]
+     * @param pbf            whether the map is OSM PBF (which has no SAX pass to compare with)
+     * @param saxOnlyS       best time of a SAX pass over the same file that builds nothing [s]; NaN for PBF
      * @param pairedRatio    median over the runs of a load's time over the time of the SAX pass just
-     *                       before it: steadier than the ratio of the bests on a machine whose speed drifts
+     *                       before it: steadier than the ratio of the bests on a machine whose speed
+     *                       drifts; NaN for PBF
      * @param heapAfterLoadMb heap in use after loading, after a full GC, the network still held [MB]
      * @param segments       segments of the network
      * @param points         points of the trip
      * @param variants       per variant
      */
-    public record Figures(long mapBytes, double loadS, double saxOnlyS, double pairedRatio, double heapAfterLoadMb,
+    public record Figures(long mapBytes, boolean pbf, double loadS, double saxOnlyS, double pairedRatio, double heapAfterLoadMb,
                           int segments, int points, Map<Strategy, VariantFigures> variants) {
 
         /** Load throughput [MB/s, 10^6 bytes]. */
@@ -97,6 +99,7 @@ public final class MatchBenchmark {
     public static Figures run(Path osm, RoadProfile profile, Trajectory trip, MatchOptions options,
                               List<Strategy> variants, Settings settings) throws IOException {
         long bytes = Files.size(osm);
+        boolean pbf = OsmReader.isPbf(osm);
         double sax = Double.POSITIVE_INFINITY;
         double load = Double.POSITIVE_INFINITY;
         double[] ratios = new double[settings.loadRuns()];
@@ -104,7 +107,8 @@ public final class MatchBenchmark {
         for (int i = 0; i < settings.loadRuns(); i++) {
             // no forced GC before a load: it would shrink the heap and make the load pay for regrowing it
             network = null;
-            double s = saxOnlySeconds(osm);
+            // the bare SAX pass is the floor of an XML load; a PBF file has no XML to parse
+            double s = pbf ? Double.NaN : saxOnlySeconds(osm);
             long t0 = System.nanoTime();
             network = new OsmReader(profile).read(osm);
             double l = (System.nanoTime() - t0) / 1e9;
@@ -134,7 +138,7 @@ public final class MatchBenchmark {
         for (Strategy v : variants) {
             out.put(v, measure(network, trip, options, scan, v, settings));
         }
-        return new Figures(bytes, load, sax, pairedRatio, heapMb, network.edges().size(), trip.size(), out);
+        return new Figures(bytes, pbf, load, sax, pairedRatio, heapMb, network.edges().size(), trip.size(), out);
     }
 
     private static VariantFigures measure(RoadNetwork network, Trajectory trip, MatchOptions indexed,

@@ -28,8 +28,8 @@ import picocli.CommandLine.Spec;
 
 /** {@code bench}: load and matching speed on a map and a trip. */
 @Command(name = "bench", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Measure loading (against a bare SAX pass over the same file) and, per variant, matching "
-                + "throughput and per-point latency after warm-up, with the spatial index and with the thesis's "
+        description = {"Measure loading (of OSM XML against a bare SAX pass over the same file) and, per variant, "
+                + "matching throughput and per-point latency after warm-up, with the spatial index and with the thesis's "
                 + "full scan, and the size of a trip's online state as a streaming engine checkpoints it (Java "
                 + "serialization). Single-threaded: figures are for one core."})
 final class BenchCommand implements Callable<Integer> {
@@ -37,7 +37,8 @@ final class BenchCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--osm", required = true, paramLabel = "FILE", description = "OSM XML road map.")
+    @Option(names = "--osm", required = true, paramLabel = "FILE",
+            description = "Road map: OSM XML (.osm, .osm.gz) or OSM PBF (.osm.pbf).")
     Path osm;
 
     @Option(names = "--trip", required = true, paramLabel = "FILE", description = "The trip (CSV or GPX).")
@@ -47,7 +48,7 @@ final class BenchCommand implements Callable<Integer> {
     Path json;
 
     @Option(names = "--load-runs", paramLabel = "N", defaultValue = "5",
-            description = "Times the map is loaded, each right after a bare SAX pass; the best of each is reported, "
+            description = "Times the map is loaded, each right after a bare SAX pass (none for PBF); the best of each is reported, "
                     + "and the median ratio of the pairs (default: ${DEFAULT-VALUE}).")
     int loadRuns;
 
@@ -84,9 +85,14 @@ final class BenchCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "map %s: %.1f MB, %d segments; trip %s: %d points; Java %s, GC %s%n", osm,
                 f.mapBytes() / 1e6, f.segments(), trip, f.points(), Runtime.version(), collectors());
-        out.printf(Locale.ROOT, "load: %.3f s, %.1f MB/s; bare SAX pass %.3f s (load / SAX = %.2f, median of %d paired "
-                + "runs %.2f); heap after load %.1f MB%n", f.loadS(), f.loadMbPerS(), f.saxOnlyS(),
-                f.loadS() / f.saxOnlyS(), loadRuns, f.pairedRatio(), f.heapAfterLoadMb());
+        if (f.pbf()) {
+            out.printf(Locale.ROOT, "load: %.3f s, %.1f MB/s, best of %d (PBF: no bare SAX pass to compare with); "
+                    + "heap after load %.1f MB%n", f.loadS(), f.loadMbPerS(), loadRuns, f.heapAfterLoadMb());
+        } else {
+            out.printf(Locale.ROOT, "load: %.3f s, %.1f MB/s; bare SAX pass %.3f s (load / SAX = %.2f, median of %d "
+                    + "paired runs %.2f); heap after load %.1f MB%n", f.loadS(), f.loadMbPerS(), f.saxOnlyS(),
+                    f.loadS() / f.saxOnlyS(), loadRuns, f.pairedRatio(), f.heapAfterLoadMb());
+        }
         out.println("| variant | points/s | p50 us | p99 us | full-scan points/s | index / full scan "
                 + "| state bytes, mean | max |");
         out.println("|---|---|---|---|---|---|---|---|");
@@ -121,8 +127,15 @@ final class BenchCommand implements Callable<Integer> {
             g.writeNumberField("points", f.points());
             g.writeNumberField("load_s", f.loadS());
             g.writeNumberField("load_mb_per_s", f.loadMbPerS());
-            g.writeNumberField("sax_only_s", f.saxOnlyS());
-            g.writeNumberField("load_to_sax_paired_median", f.pairedRatio());
+            g.writeStringField("map_format", f.pbf() ? "pbf" : "xml");
+            // null for PBF: there is no SAX pass to compare with
+            if (f.pbf()) {
+                g.writeNullField("sax_only_s");
+                g.writeNullField("load_to_sax_paired_median");
+            } else {
+                g.writeNumberField("sax_only_s", f.saxOnlyS());
+                g.writeNumberField("load_to_sax_paired_median", f.pairedRatio());
+            }
             g.writeNumberField("heap_after_load_mb", f.heapAfterLoadMb());
             g.writeObjectFieldStart("variants");
             for (Map.Entry<Strategy, MatchBenchmark.VariantFigures> e : f.variants().entrySet()) {

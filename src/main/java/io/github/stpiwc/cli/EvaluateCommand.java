@@ -46,7 +46,7 @@ import picocli.CommandLine.Model.CommandSpec;
 final class EvaluateCommand implements Callable<Integer> {
 
     static final class Single {
-        @Option(names = "--osm", required = true, paramLabel = "FILE", description = "OSM XML road map.")
+        @Option(names = "--osm", required = true, paramLabel = "FILE", description = "Road map: OSM XML (.osm, .osm.gz) or OSM PBF (.osm.pbf).")
         Path osm;
 
         @Option(names = "--trip", required = true, paramLabel = "FILE", description = "The trip (CSV or GPX).")

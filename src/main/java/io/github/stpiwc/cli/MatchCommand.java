@@ -45,7 +45,7 @@ final class MatchCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Option(names = "--osm", paramLabel = "FILE",
-            description = "OSM XML road map, .osm or .osm.gz (default: ${DEFAULT-VALUE}).")
+            description = "Road map: OSM XML (.osm, .osm.gz) or OSM PBF (.osm.pbf) (default: ${DEFAULT-VALUE}).")
     Path osm = SAMPLE_OSM;
 
     @Option(names = "--trip", paramLabel = "FILE",

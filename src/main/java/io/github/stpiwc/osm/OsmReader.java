@@ -26,8 +26,9 @@ import org.xml.sax.SAXParseException;
 import org.xml.sax.helpers.DefaultHandler;
 
 /**
- * Reads OSM XML ({@code .osm}, or gzip-compressed {@code .osm.gz}) into a {@link RoadNetwork} (spec
- * section 2) in one streaming SAX pass: node coordinates go to primitive arrays, and each way the
+ * Reads OSM XML ({@code .osm}, or gzip-compressed {@code .osm.gz}) or OSM PBF ({@code .osm.pbf}, see
+ * {@link PbfReader}), each recognised by its content, into a {@link RoadNetwork} (spec section 2). XML
+ * is read in one streaming SAX pass: node coordinates go to primitive arrays, and each way the
  * {@link RoadProfile} keeps becomes segments as soon as it is read, while a second thread fills
  * the graph (see {@link RoadNetworkBuilder}). The parser refuses
  * any DOCTYPE, so external entities (XXE) are never resolved and entity expansion cannot explode.
@@ -43,8 +44,9 @@ public final class OsmReader {
     /**
      * Reads the road network of a file.
      *
-     * @throws InputException when the file is missing, not (gzip of) OSM XML, malformed, or holds
-     *                        no road for the profile; the message names file, line and column
+     * @throws InputException when the file is missing, not (gzip of) OSM XML nor OSM PBF, malformed,
+     *                        or holds no road for the profile; the message names file, line and
+     *                        column (for PBF, the block and its byte offset)
      */
     public RoadNetwork read(Path file) {
         return load(file).network();
@@ -66,8 +68,8 @@ public final class OsmReader {
     }
 
     /**
-     * Reads the road network of a stream of OSM XML, plain or gzip-compressed (recognised by its
-     * content), with what reading it kept and dropped. The stream is read to its end, not closed.
+     * Reads the road network of a stream of OSM XML, plain or gzip-compressed, or of OSM PBF
+     * (recognised by its content), with what reading it kept and dropped. The stream is read to its end, not closed.
      *
      * @param in   the stream
      * @param name what messages call the stream (a file name, a URL)
@@ -88,6 +90,12 @@ public final class OsmReader {
                 throw new InputException(file, 1, 0, "empty file: expected OSM XML (<osm> with <node> and <way>)");
             }
             raw.reset();
+            raw.mark(PbfReader.SIGNATURE_BYTES);
+            byte[] head = raw.readNBytes(PbfReader.SIGNATURE_BYTES);
+            raw.reset();
+            if (PbfReader.isPbf(head)) {
+                return new PbfReader(profile, file).read(raw, () -> counted.count);
+            }
             gzip = isGzip(file, raw);
             InputStream in = gzip ? new BufferedInputStream(new TruncationAware(new GZIPInputStream(raw, 1 << 16)),
                     1 << 16) : raw;
@@ -104,6 +112,21 @@ public final class OsmReader {
                     : "cannot read: ") + e.getMessage(), e);
         }
         return handler.build(counted.count);
+    }
+
+    /**
+     * Whether a file is OSM PBF, by its content (as {@link #load(Path)} recognises it).
+     *
+     * @throws InputException when the file cannot be read
+     */
+    public static boolean isPbf(Path file) {
+        try (InputStream in = Files.newInputStream(file)) {
+            return PbfReader.isPbf(in.readNBytes(PbfReader.SIGNATURE_BYTES));
+        } catch (NoSuchFileException e) {
+            throw new InputException(file, 0, 0, "no such file");
+        } catch (IOException e) {
+            throw new InputException(file, 0, 0, "cannot read: " + e.getMessage(), e);
+        }
     }
 
     /** Counts the bytes read through it, as stored (compressed, for gzip). */
@@ -237,11 +260,7 @@ public final class OsmReader {
         private long wayId;
         private long[] refs = new long[64];
         private int refCount;
-        private String highway;
-        private String name;
-        private String onewayTag;
-        private String junction;
-        private String area;
+        private final WayTags tags = new WayTags();
 
         Handler(Path file) {
             this.file = file;
@@ -310,11 +329,7 @@ public final class OsmReader {
                     wayColumn = locator.getColumnNumber();
                     wayId = parseId(a, "way");
                     refCount = 0;
-                    highway = null;
-                    name = null;
-                    onewayTag = null;
-                    junction = null;
-                    area = null;
+                    tags.clear();
                     waysSeen++;
                 }
                 case "nd" -> {
@@ -337,14 +352,9 @@ public final class OsmReader {
                     String k = inWay ? a.getValue("k") : null;
                     if (k != null) {
                         // the value is read only for the keys the profile looks at
-                        switch (k) {
-                            case "highway" -> highway = valueOr(a, highway);
-                            case "name" -> name = valueOr(a, name);
-                            case "oneway" -> onewayTag = valueOr(a, onewayTag);
-                            case "junction" -> junction = valueOr(a, junction);
-                            case "area" -> area = valueOr(a, area);
-                            default -> {
-                            }
+                        int slot = WayTags.slot(k);
+                        if (slot >= 0) {
+                            tags.set(slot, a.getValue("v"));
                         }
                     }
                 }
@@ -353,70 +363,50 @@ public final class OsmReader {
             }
         }
 
-        /** A tag's value, or what was there before when the tag has none. */
-        private static String valueOr(Attributes a, String before) {
-            String v = a.getValue("v");
-            return v != null ? v : before;
-        }
-
         @Override
         public void endElement(String uri, String localName, String qName) {
             if (inWay && "way".equals(qName)) {
                 inWay = false;
-                if (profile.keeps(highway, area)) {
+                Oneway oneway = profile.directions(tags);
+                if (oneway != null) {
                     waysKept++;
-                    builder.way(wayId, highway, name == null ? "" : name, onewayOf(highway, onewayTag, junction),
-                            refs, refCount, wayLine, wayColumn);
+                    String name = tags.get(WayTags.NAME);
+                    builder.way(wayId, tags.get(WayTags.HIGHWAY), name == null ? "" : name, oneway, refs, refCount,
+                            wayLine, wayColumn);
                 }
             }
         }
 
         LoadedNetwork build(long bytes) {
-            RoadNetwork network = builder.build(profile.cliName());
-            long empty = builder.waysWithoutSegment();
-            OsmLoadReport report = new OsmLoadReport(nodeCount, waysSeen, waysKept, builder.waysCut(), empty,
-                    builder.nodeCount(), builder.segmentCount(), bytes);
-            if (builder.segmentCount() == 0) {
-                String problem = "no road segment for profile '" + profile.cliName() + "': " + waysSeen
-                        + " ways seen, " + waysKept + " kept by the profile, " + empty
-                        + " of those without two known nodes";
-                RoadNetworkBuilder.WayOrigin first = builder.firstWayWithoutSegment();
-                if (first != null) {
-                    throw new InputException(file, first.line(), first.column(), problem + " (way "
-                            + first.wayId() + " here names " + first.nodeCount()
-                            + " nodes, fewer than two of them in the file: is the extract cut?)");
-                }
-                throw new InputException(file, 0, 0, problem, profile == RoadProfile.CAR && waysSeen > 0
-                        ? InputException.Remedy.PROFILE_ALL : InputException.Remedy.NONE);
-            }
-            return new LoadedNetwork(network, report);
+            return finish(file, profile, builder, nodeCount, waysSeen, waysKept, bytes);
         }
     }
 
     /**
-     * The oneway rule of spec section 2: {@code oneway=yes|true|1} forward, {@code -1|reverse}
-     * backward, {@code no|false|0} two-way; otherwise implied by {@code junction=roundabout} (or
-     * {@code circular}) and {@code highway=motorway}.
+     * The network a reader fed to a builder, with its load report.
+     *
+     * @throws InputException when the network has no segment: names the first kept way that gave
+     *                        none, or the profile (the map may hold only roads of another profile)
      */
-    static Oneway onewayOf(String highway, String oneway, String junction) {
-        if (oneway != null) {
-            switch (oneway) {
-                case "yes", "true", "1" -> {
-                    return Oneway.FORWARD;
-                }
-                case "-1", "reverse" -> {
-                    return Oneway.BACKWARD;
-                }
-                case "no", "false", "0" -> {
-                    return Oneway.NO;
-                }
-                default -> {
-                }
+    static LoadedNetwork finish(Path file, RoadProfile profile, RoadNetworkBuilder builder, long nodeCount,
+                                long waysSeen, long waysKept, long bytes) {
+        RoadNetwork network = builder.build(profile.cliName());
+        long empty = builder.waysWithoutSegment();
+        OsmLoadReport report = new OsmLoadReport(nodeCount, waysSeen, waysKept, builder.waysCut(), empty,
+                builder.nodeCount(), builder.segmentCount(), bytes);
+        if (builder.segmentCount() == 0) {
+            String problem = "no road segment for profile '" + profile.cliName() + "': " + waysSeen
+                    + " ways seen, " + waysKept + " kept by the profile, " + empty
+                    + " of those without two known nodes";
+            RoadNetworkBuilder.WayOrigin first = builder.firstWayWithoutSegment();
+            if (first != null) {
+                throw new InputException(file, first.line(), first.column(), problem + " (way "
+                        + first.wayId() + (first.line() > 0 ? " here" : "") + " names " + first.nodeCount()
+                        + " nodes, fewer than two of them in the file: is the extract cut?)");
             }
+            throw new InputException(file, 0, 0, problem, profile == RoadProfile.CAR && waysSeen > 0
+                    ? InputException.Remedy.PROFILE_ALL : InputException.Remedy.NONE);
         }
-        if ("roundabout".equals(junction) || "circular".equals(junction) || "motorway".equals(highway)) {
-            return Oneway.FORWARD;
-        }
-        return Oneway.NO;
+        return new LoadedNetwork(network, report);
     }
 }
