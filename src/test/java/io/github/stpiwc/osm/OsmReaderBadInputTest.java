@@ -34,6 +34,9 @@ class OsmReaderBadInputTest {
             way_nodes_all_missing.osm | 6 | -1 | way 20 here names 3 nodes, fewer than two of them in the file
             not_gzip.osm.gz           | 0 | 0  | named .gz but not gzip-compressed
             truncated.osm.gz          | -1 | 0 | corrupt or truncated gzip data
+            truncated.osm.pbf         | 0 | 0  | truncated PBF: block 1 at byte 73 ends in its data (37 of 75 bytes)
+            corrupt.osm.pbf           | 0 | 0  | corrupt PBF: block 1 at byte 73: its zlib data is corrupt
+            corrupt_block_length.osm.pbf | 0 | 0 | corrupt PBF: block 1 at byte 73: a block header of 2147483647 bytes
             """)
     void namesTheLineColumnAndProblem(String fixture, long line, long column, String problem) {
         InputException e = refused(fixture, RoadProfile.CAR);

@@ -1,0 +1,52 @@
+package io.github.stpiwc.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The commands take an OSM PBF map as they take OSM XML. */
+class PbfCliTest {
+
+    private static final Path DIR = Path.of("src/test/resources/io/github/stpiwc/osm");
+    private static final String PBF = DIR.resolve("andorra.osm.pbf").toString();
+    private static final String XML = DIR.resolve("andorra.osm.gz").toString();
+    /** GraphHopper's Andorra test track, its points given times 2 s apart. */
+    private static final String TRIP = DIR.resolve("andorra_trip.csv").toString();
+
+    /** The rows of a run's matches table. */
+    private static List<String> rows(Path out) throws Exception {
+        return Files.readAllLines(out.resolve("matches.csv"));
+    }
+
+    @Test
+    void matchOnAPbfMapMatchesAsOnItsXmlConversion(@TempDir Path tmp) throws Exception {
+        CliRun pbf = CliRun.of("match", "--osm", PBF, "--trip", TRIP, "--no-gpx", "--out", tmp.resolve("pbf").toString());
+        assertEquals(ExitCodes.OK, pbf.exitCode(), pbf.err());
+        assertTrue(pbf.out().contains("map " + PBF + ": 21245 road segments"), pbf.out());
+        CliRun xml = CliRun.of("match", "--osm", XML, "--trip", TRIP, "--no-gpx", "--out", tmp.resolve("xml").toString());
+        assertEquals(ExitCodes.OK, xml.exitCode(), xml.err());
+        List<String> fromPbf = rows(tmp.resolve("pbf"));
+        assertTrue(fromPbf.size() > 90, "21 points for TP and 19 for each thesis variant: " + fromPbf.size());
+        assertEquals(rows(tmp.resolve("xml")), fromPbf);
+    }
+
+    @Test
+    void benchOnAPbfMapSaysThereIsNoSaxPassToCompareWith(@TempDir Path tmp) throws Exception {
+        Path json = tmp.resolve("bench.json");
+        CliRun run = CliRun.of("bench", "--osm", PBF, "--trip", TRIP, "--load-runs", "1", "--warmup", "0",
+                "--passes", "1", "--full-scan-points", "5", "--variant", "TP", "--json", json.toString());
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertTrue(run.out().contains("(PBF: no bare SAX pass to compare with)"), run.out());
+        JsonNode f = new ObjectMapper().readTree(json.toFile());
+        assertEquals("pbf", f.path("map_format").asText(), f.toString());
+        assertTrue(f.path("sax_only_s").isNull() && f.path("load_to_sax_paired_median").isNull(), f.toString());
+        assertTrue(f.path("load_s").asDouble() > 0, f.toString());
+    }
+}
