@@ -11,10 +11,12 @@ import io.github.stpiwc.network.RoadNode;
 import java.io.ByteArrayOutputStream;
 import java.io.DataInputStream;
 import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.zip.GZIPInputStream;
 import java.util.zip.Inflater;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -83,6 +85,35 @@ class PbfReaderTest {
         RoadNetwork read = new OsmReader(RoadProfile.CAR).read(unsorted);
         // every way waits for its nodes, so the order of the segments is that of the ways
         assertEquals(sortedByWay(sorted), sortedByWay(read));
+    }
+
+    @Test
+    void anXmlFileWhoseRelationsComeBeforeItsWaysAndWaysBeforeNodesIsReadAnyway(@TempDir Path tmp) throws Exception {
+        // osmium writes each element from a line indented by two spaces to its end
+        List<StringBuilder> relations = new ArrayList<>();
+        List<StringBuilder> ways = new ArrayList<>();
+        List<StringBuilder> nodes = new ArrayList<>();
+        StringBuilder head = new StringBuilder();
+        StringBuilder current = head;
+        try (InputStream in = new GZIPInputStream(Files.newInputStream(ANDORRA_XML))) {
+            for (String line : new String(in.readAllBytes(), StandardCharsets.UTF_8).split("\n")) {
+                if (line.startsWith("  <node") || line.startsWith("  <way") || line.startsWith("  <relation")) {
+                    current = new StringBuilder();
+                    (line.startsWith("  <node") ? nodes : line.startsWith("  <way") ? ways : relations).add(current);
+                }
+                if (!line.startsWith("</osm>")) {
+                    current.append(line).append('\n');
+                }
+            }
+        }
+        StringBuilder xml = new StringBuilder(head);
+        for (List<StringBuilder> kind : List.of(relations, ways, nodes)) {
+            kind.forEach(xml::append);
+        }
+        Path unsorted = Files.writeString(tmp.resolve("unsorted.osm"), xml.append("</osm>\n"));
+        assertTrue(relations.size() > 50 && ways.size() > 2000 && nodes.size() > 60_000, unsorted.toString());
+        RoadNetwork sorted = new OsmReader(RoadProfile.CAR).read(ANDORRA_XML);
+        assertEquals(sortedByWay(sorted), sortedByWay(new OsmReader(RoadProfile.CAR).read(unsorted)));
     }
 
     /** The segments without their vertex and segment indices, by way id and segment index. */
