@@ -41,7 +41,8 @@ public final class MapMatching {
     }
 
     /**
-     * Reads the road network of an OSM file (XML, plain or gzip), with what reading kept and dropped.
+     * Reads the road network of an OSM file (XML, plain or gzip, or PBF; recognised by content), with
+     * what reading kept and dropped.
      *
      * @throws io.github.stpiwc.InputException naming file, line and problem when it cannot be read
      */

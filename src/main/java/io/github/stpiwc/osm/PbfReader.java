@@ -30,10 +30,14 @@ import java.util.zip.Inflater;
  * {@link RoadProfile}) on a pool of one thread per core, and fed to the builder in file order.
  *
  * <p>The protobuf messages are those of {@code org.openstreetmap.pbf:osmpbf}, the format's own
- * definition published by the OpenStreetMap project: we frame and decode the blobs ourselves
- * because its reader ({@code BlockInputStream}) and Osmosis's {@code PbfReader} built on it hand
- * out entities one object at a time, and Wolt's {@code parallelpbf} calls back from its threads in
- * no order; measured on a 57 MB PBF of 5.5 million segments, see the README (Speed).
+ * definition published by the OpenStreetMap project (its only dependency is protobuf-java); the
+ * blobs are framed and handed to the pool here. Chosen by measurement, a pass that decodes every
+ * node and way of a file and counts them, on 2 cores (best of 3-5 runs): on Andorra (0.6 MB) this
+ * 0.029 s, Osmosis's {@code osmosis-pbf2} {@code PbfReader} with 2 workers 0.055 s, Wolt's
+ * {@code parallelpbf} 0.133 s; on a 57 MB PBF of 5.3 million nodes and 5.5 million ways this
+ * 2.5 s, Osmosis 3.0 s, parallelpbf 4.0 s. Osmosis also brings its core, Guava and commons-io and
+ * makes an object per entity; parallelpbf calls back from its threads in no order (the network
+ * would depend on scheduling) and has not been released since 2020.
  *
  * <p>Ways may come before their nodes and relations before ways: the builder keeps a way whose
  * nodes are not yet known until the network is built (relations are not read).
