@@ -65,6 +65,17 @@ class PbfReaderTest {
     }
 
     @Test
+    void coordinatesOfAnyGranularityAndOffsetAreTruncatedToTenMillionthsAsOsmiumWritesThem() {
+        // granularity 1 nanodegree, offsets 123 and -77, positive and negative values whose
+        // 10^-7 rounding and truncation differ (42.513120099 is written 42.51312, -0.000001234 -0.0000012)
+        RoadNetwork pbf = new OsmReader(RoadProfile.CAR).read(DIR.resolve("granularity.osm.pbf"));
+        RoadNetwork xml = new OsmReader(RoadProfile.CAR).read(DIR.resolve("granularity.osm"));
+        assertEquals(3, pbf.edges().size());
+        assertEquals(segments(xml), segments(pbf));
+        assertEquals("Carrer d'\u00c0rreu", pbf.edges().get(0).name());
+    }
+
+    @Test
     void aPbfIsRecognisedByItsContentNotItsName(@TempDir Path tmp) throws Exception {
         Path named = Files.copy(ANDORRA_PBF, tmp.resolve("andorra.osm"));
         List<String> expected = segments(new OsmReader(RoadProfile.CAR).read(ANDORRA_PBF));
