@@ -22,7 +22,7 @@ class PbfCliTest {
 
     /** The rows of a run's matches table. */
     private static List<String> rows(Path out) throws Exception {
-        return Files.readAllLines(out.resolve("matches.csv"));
+        return Files.readAllLines(CliRun.latest(out).resolve("matches.csv"));
     }
 
     @Test
