@@ -124,9 +124,16 @@ final class EvaluateCommand implements Callable<Integer> {
                         source.single.trip, source.single.truth))
                 : Dataset.tracks(source.dataset.dir, source.dataset.tracks, source.dataset.exclude);
         List<TrackReport> reports = new ArrayList<>();
+        Path loadedMap = null;
+        RoadNetwork network = null;
         try (ProgressBar bar = progressBar(tracks.size())) {
             for (Dataset.Track t : tracks) {
-                RoadNetwork network = MapMatching.loadNetwork(t.osm(), matching.roadProfile()).network();
+                Path map = realPath(t.osm());
+                if (!map.equals(loadedMap)) {
+                    // tracks that share a map (as subsampled copies do) load it once
+                    network = MapMatching.loadNetwork(t.osm(), matching.roadProfile()).network();
+                    loadedMap = map;
+                }
                 Trajectory trip = MapMatching.readTrip(t.trip(), tripOptions);
                 GroundTruth truth = GroundTruth.read(t.truth());
                 Map<Strategy, MatchResult> results = MapMatching.match(network, trip, scored, options);
@@ -178,6 +185,14 @@ final class EvaluateCommand implements Callable<Integer> {
             AtomicFile.write(perPoint, p -> ReportFormats.writePerPoint(p, report));
         }
         return ExitCodes.OK;
+    }
+
+    private static Path realPath(Path p) {
+        try {
+            return p.toRealPath();
+        } catch (java.io.IOException e) {
+            return p.toAbsolutePath().normalize();
+        }
     }
 
     private ProgressBar progressBar(int total) {

@@ -23,6 +23,9 @@ import java.util.regex.Pattern;
 public final class Timestamps {
 
     private static final Pattern EPOCH = Pattern.compile("[+-]?\\d+(\\.\\d+)?");
+    /** Epoch timestamps outside [1970, 2200) are taken as read in the wrong unit. */
+    private static final Instant EPOCH_FIRST = Instant.parse("1970-01-01T00:00:00Z");
+    private static final Instant EPOCH_LAST = Instant.parse("2200-01-01T00:00:00Z");
     private static final Pattern MATLAB = Pattern.compile("\\d{1,2}-\\p{L}{3}-\\d{4} .*");
 
     /** Italian month abbreviations as MATLAB writes them with DateLocale it_IT. */
@@ -76,10 +79,16 @@ public final class Timestamps {
         try {
             if (EPOCH.matcher(s).matches()) {
                 BigDecimal value = new BigDecimal(s);
-                BigDecimal seconds = unit.of(value).seconds(value);
+                EpochUnit u = unit.of(value);
+                BigDecimal seconds = u.seconds(value);
                 long whole = seconds.setScale(0, java.math.RoundingMode.FLOOR).longValueExact();
                 int nanos = seconds.subtract(BigDecimal.valueOf(whole)).movePointRight(9).intValue();
-                return Instant.ofEpochSecond(whole, nanos);
+                Instant t = Instant.ofEpochSecond(whole, nanos);
+                if (t.isBefore(EPOCH_FIRST) || !t.isBefore(EPOCH_LAST)) {
+                    throw new IllegalArgumentException("epoch " + InputException.excerpt(text) + " read as "
+                            + u.label() + " is " + t + ", outside 1970..2199: is its unit another (s, ms, µs, ns)?");
+                }
+                return t;
             }
             if (MATLAB.matcher(s).matches()) {
                 try {

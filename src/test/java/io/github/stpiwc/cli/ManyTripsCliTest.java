@@ -1,0 +1,144 @@
+package io.github.stpiwc.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.stpiwc.Fixtures;
+import io.github.stpiwc.gpx.MatchesCsv;
+import java.io.ByteArrayInputStream;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Many trips in one run on one map load; standard input; a trace without times. */
+class ManyTripsCliTest {
+
+    @TempDir
+    Path tmp;
+
+    private Path trips;
+
+    /** Three trips on the sample map: the sample's first 200 fixes, fixes 300-499, and 600-799 at one in 5. */
+    @BeforeEach
+    void threeTrips() throws Exception {
+        List<String> all = Files.readAllLines(Path.of("data/kubicka/00000051/track.csv"));
+        String header = all.get(0);
+        trips = Files.createDirectories(tmp.resolve("trips"));
+        Files.write(trips.resolve("a.csv"), withHeader(header, all.subList(1, 201)));
+        Files.write(trips.resolve("b.csv"), withHeader(header, all.subList(301, 501)));
+        List<String> sparse = new ArrayList<>();
+        for (int i = 601; i < 801; i += 5) {
+            sparse.add(all.get(i));
+        }
+        Files.write(trips.resolve("c.csv"), withHeader(header, sparse));
+    }
+
+    private static List<String> withHeader(String header, List<String> rows) {
+        List<String> out = new ArrayList<>(List.of(header));
+        out.addAll(rows);
+        return out;
+    }
+
+    private CliRun match(String trip, Path out, String... more) {
+        List<String> args = new ArrayList<>(List.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", trip,
+                "--out", out.toString(), "--no-gpx"));
+        args.addAll(List.of(more));
+        return CliRun.of(args.toArray(new String[0]));
+    }
+
+    /** The rows of a run's matches.csv without the trip column. */
+    private static List<String> rowsWithoutTrip(Path out) throws Exception {
+        List<String> lines = Files.readAllLines(CliRun.latest(out).resolve("matches.csv"));
+        List<String> rows = new ArrayList<>();
+        for (String line : lines.subList(1, lines.size())) {
+            rows.add(line.substring(0, line.lastIndexOf(',')));
+        }
+        return rows;
+    }
+
+    @Test
+    void aFolderOfTripsIsMatchedOnOneMapLoadAsEachTripAlone() throws Exception {
+        CliRun run = match(trips.toString(), tmp.resolve("all"));
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertEquals(1, run.out().lines().filter(l -> l.startsWith("map ")).count(), "one map load: " + run.out());
+        for (String t : List.of("a.csv", "b.csv", "c.csv")) {
+            assertTrue(run.out().contains("trip " + t + " of " + trips), run.out());
+        }
+        List<String> alone = new ArrayList<>();
+        for (String t : List.of("a.csv", "b.csv", "c.csv")) {
+            CliRun one = match(trips.resolve(t).toString(), tmp.resolve(t));
+            assertEquals(ExitCodes.OK, one.exitCode(), one.err());
+            alone.addAll(rowsWithoutTrip(tmp.resolve(t)));
+        }
+        assertEquals(alone, rowsWithoutTrip(tmp.resolve("all")));
+        List<String> header = List.of(Files.readAllLines(CliRun.latest(tmp.resolve("all")).resolve("matches.csv"))
+                .get(0).split(","));
+        assertEquals("trip", header.get(MatchesCsv.Column.TRIP.ordinal()));
+        for (String t : List.of("a.csv", "b.csv", "c.csv")) {
+            assertTrue(Files.isRegularFile(CliRun.latest(tmp.resolve("all")).resolve(t).resolve("route.geojson")), t);
+        }
+    }
+
+    @Test
+    void oneThreadAndTwoGiveTheSameTable() throws Exception {
+        assertEquals(ExitCodes.OK, match(trips.toString(), tmp.resolve("one"), "--threads", "1").exitCode());
+        assertEquals(ExitCodes.OK, match(trips.toString(), tmp.resolve("two"), "--threads", "2").exitCode());
+        assertEquals(Files.readAllLines(CliRun.latest(tmp.resolve("one")).resolve("matches.csv")),
+                Files.readAllLines(CliRun.latest(tmp.resolve("two")).resolve("matches.csv")));
+    }
+
+    @Test
+    void aTripColumnSplitsOneFileIntoTrips() throws Exception {
+        List<String> rows = new ArrayList<>(List.of("trip_id," + Files.readAllLines(trips.resolve("a.csv")).get(0)));
+        for (String t : List.of("a.csv", "b.csv")) {
+            for (String r : Files.readAllLines(trips.resolve(t)).subList(1, 201)) {
+                rows.add(t.charAt(0) + "," + r);
+            }
+        }
+        Path fleet = Files.write(tmp.resolve("fleet.csv"), rows);
+        CliRun run = match(fleet.toString(), tmp.resolve("fleet"), "--variant", "TP");
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertTrue(run.out().contains("trip a of " + fleet + ": 200 points"), run.out());
+        assertTrue(run.out().contains("trip b of " + fleet + ": 200 points"), run.out());
+    }
+
+    @Test
+    void standardInputIsATrip() throws Exception {
+        InputStream stdin = System.in;
+        try {
+            System.setIn(new ByteArrayInputStream(Files.readAllBytes(trips.resolve("a.csv"))));
+            CliRun run = match("-", tmp.resolve("stdin"));
+            assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+            assertTrue(run.out().contains("trip -: 200 points"), run.out());
+        } finally {
+            System.setIn(stdin);
+        }
+        assertEquals(ExitCodes.OK, match(trips.resolve("a.csv").toString(), tmp.resolve("file")).exitCode());
+        assertEquals(rowsWithoutTrip(tmp.resolve("file")), rowsWithoutTrip(tmp.resolve("stdin")));
+    }
+
+    @Test
+    void aTraceWithoutTimesIsMatchedByTpAndNearestAndTheVariantsSaySoInOneLineEach() {
+        CliRun run = CliRun.of("match", "--osm", "src/test/resources/io/github/stpiwc/osm/andorra.osm.gz", "--trip",
+                "src/test/resources/io/github/stpiwc/trajectory/andorra_no_times.gpx", "--variant", "all,nearest",
+                "--no-gpx", "--out", tmp.resolve("untimed").toString());
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertTrue(run.out().lines().anyMatch(l -> l.startsWith("TP:") && l.contains("21 points, 21 matched")),
+                run.out());
+        assertTrue(run.out().lines().anyMatch(l -> l.startsWith("nearest:") && l.contains("21 matched")), run.out());
+        for (String v : List.of("S0", "GV", "AV", "iwc")) {
+            assertTrue(run.err().lines().anyMatch(l -> l.startsWith("stp-iwc: " + v + " skipped for trip")
+                    && l.contains("no times") && l.contains("TP and nearest match it")), run.err());
+            assertTrue(run.out().lines().noneMatch(l -> l.startsWith(v + ":")), run.out());
+        }
+        CliRun thesisOnly = CliRun.of("match", "--osm", "src/test/resources/io/github/stpiwc/osm/andorra.osm.gz",
+                "--trip", "src/test/resources/io/github/stpiwc/trajectory/andorra_no_times.gpx", "--variant", "AV",
+                "--no-gpx", "--out", tmp.resolve("av").toString());
+        assertEquals(ExitCodes.NOTHING_TO_MATCH, thesisOnly.exitCode(), thesisOnly.err());
+    }
+}
