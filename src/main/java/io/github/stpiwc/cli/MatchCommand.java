@@ -1,6 +1,7 @@
 package io.github.stpiwc.cli;
 
 import io.github.stpiwc.api.MapMatching;
+import io.github.stpiwc.eval.Dataset;
 import io.github.stpiwc.gpx.GpxWriter;
 import io.github.stpiwc.gpx.MatchesCsv;
 import io.github.stpiwc.gpx.OutputDirectory;
@@ -16,6 +17,7 @@ import io.github.stpiwc.osm.OsmLoadReport;
 import io.github.stpiwc.report.HtmlReport;
 import io.github.stpiwc.report.ReportInput;
 import io.github.stpiwc.trajectory.Trajectory;
+import io.github.stpiwc.trajectory.TripOptions;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -24,7 +26,9 @@ import java.time.LocalDateTime;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.api.TripTooShortException;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.HashSet;
+import java.util.LinkedHashMap;
 import java.util.Set;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
@@ -74,6 +78,13 @@ final class MatchCommand implements Callable<Integer> {
                     + "splits a file into trips (default: ${DEFAULT-VALUE}).")
     Path trip = SAMPLE_TRIP;
 
+    @Option(names = "--dataset", paramLabel = "DIR",
+            description = "Instead of --osm and --trip: a folder of track folders, each with map.osm, track.csv and "
+                    + "ground_truth_route.csv "
+                    + "(the Kubicka layout, as evaluate --dataset reads it); tracks that share a map file load it "
+                    + "once, and each track gets its own folder in the run.")
+    Path dataset;
+
     @Option(names = "--threads", paramLabel = "N",
             description = "Trips matched at once (default: the machine's cores, ${DEFAULT-VALUE}).")
     int threads = Runtime.getRuntime().availableProcessors();
@@ -97,11 +108,19 @@ final class MatchCommand implements Callable<Integer> {
     private record Job(Trajectory trip, Set<Strategy> strategies, Map<Strategy, MatchResult> results) {
     }
 
+    /** A map and the trips to match on it. */
+    private record Group(Path osm, List<Job> jobs) {
+    }
+
     @Override
     public Integer call() throws IOException {
         PrintWriter stdout = spec.commandLine().getOut();
         PrintWriter stderr = spec.commandLine().getErr();
         ParseResult given = spec.commandLine().getParseResult();
+        if (dataset != null && (given.hasMatchedOption("--osm") || given.hasMatchedOption("--trip"))) {
+            throw new ParameterException(spec.commandLine(), "--dataset brings its maps and trips: give it without "
+                    + "--osm and --trip");
+        }
         if (given.hasMatchedOption("--osm") != given.hasMatchedOption("--trip")) {
             throw new ParameterException(spec.commandLine(), "give both --osm and --trip, or neither to match the "
                     + "bundled sample (" + SAMPLE_OSM + ", " + SAMPLE_TRIP + ")");
@@ -114,39 +133,62 @@ final class MatchCommand implements Callable<Integer> {
         var tripOptions = matching.tripOptions();
         var profile = matching.roadProfile();
         try (OutputDirectory dir = OutputDirectory.open(out, LocalDateTime.now())) {
-            List<Trajectory> trips = trip.toString().equals("-")
-                    ? MapMatching.readTrips(System.in, "-", tripOptions) : MapMatching.readTrips(trip, tripOptions);
-            if (html != null && trips.size() > 1) {
-                throw new ParameterException(spec.commandLine(), "--html draws one trip; " + trip + " holds "
-                        + trips.size());
+            List<Group> groups = dataset != null ? datasetGroups(variants, tripOptions, stderr)
+                    : List.of(new Group(osm, plan(readTrips(tripOptions), variants, stderr, true)));
+            int tripCount = groups.stream().mapToInt(g -> g.jobs().size()).sum();
+            boolean many = tripCount > 1 || dataset != null;
+            if (html != null && many) {
+                throw new ParameterException(spec.commandLine(), "--html draws one trip; this run has " + tripCount);
             }
-            List<Job> jobs = plan(trips, variants, stderr);
-            LoadedNetwork loaded = MapMatching.loadNetwork(osm, profile);
-            RoadNetwork network = loaded.network();
-            jobs = matchAll(jobs, network, options);
-            boolean many = trips.size() > 1;
+            List<String> report = new ArrayList<>();
             int files = 0;
             List<String> written = new ArrayList<>();
             Set<String> folders = new HashSet<>();
             List<MatchesCsv.Trip> table = new ArrayList<>();
-            for (Job j : jobs) {
-                String prefix = many ? folderOf(j.trip().name(), folders) + "/" : "";
-                if (!noGpx) {
-                    for (MatchResult r : j.results().values()) {
-                        for (MatchedPoint p : r.points()) {
-                            if (p.isMatched()) {
-                                GpxWriter.write(dir.stage(prefix + GpxWriter.fileName(dir.stamp(), p)), p);
-                                files++;
+            boolean anyMatched = false;
+            Job single = null;
+            RoadNetwork singleNetwork = null;
+            for (Group g : groups) {
+                if (g.jobs().isEmpty()) {
+                    continue;
+                }
+                LoadedNetwork loaded = MapMatching.loadNetwork(g.osm(), profile);
+                RoadNetwork network = loaded.network();
+                List<Job> jobs = matchAll(g.jobs(), network, options);
+                OsmLoadReport load = loaded.report();
+                report.add(String.format(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways "
+                                + "kept, %d cut at missing nodes, %d without two known nodes)", g.osm(), load.segments(),
+                        load.roadNodes(), profile.cliName(), load.waysKept(), load.waysSeen(), load.waysCut(),
+                        load.waysWithoutNodes()));
+                for (Job j : jobs) {
+                    String prefix = many ? folderOf(j.trip().name(), folders) + "/" : "";
+                    if (!noGpx) {
+                        for (MatchResult r : j.results().values()) {
+                            for (MatchedPoint p : r.points()) {
+                                if (p.isMatched()) {
+                                    GpxWriter.write(dir.stage(prefix + GpxWriter.fileName(dir.stamp(), p)), p);
+                                    files++;
+                                }
                             }
                         }
                     }
-                }
-                for (String name : writeRoutes(dir, prefix, j.results(), network)) {
-                    if (!many) {
-                        written.add(name);
+                    for (String name : writeRoutes(dir, prefix, j.results(), network)) {
+                        if (!many) {
+                            written.add(name);
+                        }
                     }
+                    table.add(new MatchesCsv.Trip(j.trip().name(), j.results().values()));
+                    Trajectory t = j.trip();
+                    report.add(String.format(Locale.ROOT, "trip %s%s: %d points%s (%s)", many ? t.name() + " of " : "",
+                            t.source(), t.size(), t.skippedRows() > 0 ? ", " + t.skippedRows() + " bad rows skipped"
+                                    : "", t.readAs().isEmpty() ? "read as given" : t.readAs()));
+                    for (MatchResult r : j.results().values()) {
+                        report.add((many ? "  " : "") + summaryLine(r, network));
+                        anyMatched |= r.matched() > 0;
+                    }
+                    single = j;
+                    singleNetwork = network;
                 }
-                table.add(new MatchesCsv.Trip(j.trip().name(), j.results().values()));
             }
             MatchesCsv.write(dir.stage("matches.csv"), table);
             written.add(0, "matches.csv");
@@ -154,34 +196,61 @@ final class MatchCommand implements Callable<Integer> {
                 written.add("one folder per trip with its route files");
             }
             dir.commit();
-            OsmLoadReport load = loaded.report();
-            stdout.printf(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways kept, %d cut at "
-                            + "missing nodes, %d without two known nodes)%n", osm, load.segments(), load.roadNodes(),
-                    profile.cliName(), load.waysKept(), load.waysSeen(), load.waysCut(), load.waysWithoutNodes());
-            for (Job j : jobs) {
-                Trajectory t = j.trip();
-                stdout.printf(Locale.ROOT, "trip %s%s: %d points%s (%s)%n", many ? t.name() + " of " : "",
-                        t.source(), t.size(), t.skippedRows() > 0 ? ", " + t.skippedRows() + " bad rows skipped" : "",
-                        t.readAs().isEmpty() ? "read as given" : t.readAs());
-                for (MatchResult r : j.results().values()) {
-                    stdout.println((many ? "  " : "") + summaryLine(r, network));
-                }
-            }
+            report.forEach(stdout::println);
             stdout.printf(Locale.ROOT, "wrote %s%s to %s (the latest run is also %s)%n",
                     files > 0 ? files + " GPX files, " : "", String.join(", ", written), dir.runFolder(),
                     out.resolve(OutputDirectory.LATEST));
-            boolean anyMatched = jobs.stream().flatMap(j -> j.results().values().stream()).anyMatch(r -> r.matched() > 0);
             if (!anyMatched) {
-                warnNoMatch(stderr, trips, network);
+                warnNoMatch(stderr, many ? null : single.trip(), singleNetwork);
             }
             if (html != null) {
-                Job j = jobs.get(0);
-                writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), network, j.trip(), j.results(),
-                        null));
+                writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), singleNetwork, single.trip(),
+                        single.results(), null));
             }
             return anyMatched ? ExitCodes.OK : ExitCodes.NO_MATCH;
         } catch (IOException e) {
             throw new OutputException(out + ": cannot write (" + e.getMessage() + ")");
+        }
+    }
+
+    private List<Trajectory> readTrips(TripOptions tripOptions) {
+        return trip.toString().equals("-") ? MapMatching.readTrips(System.in, "-", tripOptions)
+                : MapMatching.readTrips(trip, tripOptions);
+    }
+
+    /**
+     * The tracks of a Kubička-layout folder grouped by map: tracks whose map is the same file (as
+     * subsampled copies link it) share one load. A track's trips are named after the track.
+     */
+    private List<Group> datasetGroups(Set<Strategy> variants, TripOptions tripOptions, PrintWriter stderr) {
+        Map<Path, List<Job>> byMap = new LinkedHashMap<>();
+        Map<Path, Path> mapOf = new HashMap<>();
+        for (Dataset.Track track : Dataset.tracks(dataset, null, null)) {
+            List<Trajectory> named = new ArrayList<>();
+            List<Trajectory> read = MapMatching.readTrips(track.trip(), tripOptions);
+            for (Trajectory t : read) {
+                String name = read.size() == 1 ? track.name() : track.name() + "/" + t.name();
+                named.add(new Trajectory(t.source(), name, t.fixes(), t.skippedRows(), t.readAs(), t.warnings()));
+            }
+            Path real = realPath(track.osm());
+            mapOf.putIfAbsent(real, track.osm());
+            byMap.computeIfAbsent(real, k -> new ArrayList<>()).addAll(plan(named, variants, stderr, false));
+        }
+        List<Group> groups = new ArrayList<>();
+        for (Map.Entry<Path, List<Job>> e : byMap.entrySet()) {
+            groups.add(new Group(mapOf.get(e.getKey()), e.getValue()));
+        }
+        if (groups.stream().allMatch(g -> g.jobs().isEmpty())) {
+            throw new TripTooShortException(dataset + ": no trip to match");
+        }
+        return groups;
+    }
+
+    private static Path realPath(Path p) {
+        try {
+            return p.toRealPath();
+        } catch (IOException e) {
+            return p.toAbsolutePath().normalize();
         }
     }
 
@@ -191,7 +260,7 @@ final class MatchCommand implements Callable<Integer> {
      *
      * @throws TripTooShortException when no trip is left to match
      */
-    private List<Job> plan(List<Trajectory> trips, Set<Strategy> asked, PrintWriter stderr) {
+    private List<Job> plan(List<Trajectory> trips, Set<Strategy> asked, PrintWriter stderr, boolean required) {
         List<Job> jobs = new ArrayList<>();
         TripTooShortException firstRefusal = null;
         for (Trajectory t : trips) {
@@ -203,7 +272,7 @@ final class MatchCommand implements Callable<Integer> {
                 MapMatching.requireMatchable(t, asked.stream().filter(s -> !s.needsTime() || t.timed()).toList());
             } catch (TripTooShortException e) {
                 firstRefusal = firstRefusal == null ? e : firstRefusal;
-                if (trips.size() > 1) {
+                if (trips.size() > 1 || !required) {
                     stderr.printf(Locale.ROOT, "stp-iwc: warning: trip %s skipped: %s%n", t.name(), e.getMessage());
                 }
                 continue;
@@ -221,7 +290,7 @@ final class MatchCommand implements Callable<Integer> {
             jobs.add(new Job(t, a.run(), Map.of()));
         }
         stderr.flush();
-        if (jobs.isEmpty()) {
+        if (jobs.isEmpty() && required) {
             throw firstRefusal != null ? firstRefusal
                     : new TripTooShortException(trip + ": no trip to match");
         }
@@ -337,11 +406,14 @@ final class MatchCommand implements Callable<Integer> {
      * Says on stderr that no strategy matched a single point, and when the trip lies wholly outside
      * the map's roads, both extents: the map is then most likely not the trip's.
      */
-    private void warnNoMatch(PrintWriter err, List<Trajectory> trips, RoadNetwork network) {
-        Envelope tripBox = new Envelope();
-        for (Trajectory t : trips) {
-            tripBox.expandToInclude(t.extent());
+    private void warnNoMatch(PrintWriter err, Trajectory t, RoadNetwork network) {
+        if (t == null) {
+            err.printf(Locale.ROOT, "stp-iwc: warning: no point of any trip matched a road (exit code %d)%n",
+                    ExitCodes.NO_MATCH);
+            err.flush();
+            return;
         }
+        Envelope tripBox = t.extent();
         Envelope roadBox = network.extent();
         if (!tripBox.intersects(roadBox)) {
             err.printf(Locale.ROOT, "stp-iwc: warning: no point matched: trip %s (lat %.4f..%.4f, lon %.4f..%.4f) lies "

@@ -141,4 +141,31 @@ class ManyTripsCliTest {
                 "--no-gpx", "--out", tmp.resolve("av").toString());
         assertEquals(ExitCodes.NOTHING_TO_MATCH, thesisOnly.exitCode(), thesisOnly.err());
     }
+
+    @Test
+    void aDatasetLoadsEachDistinctMapOnceAndMatchesAsOneRunPerTrack() throws Exception {
+        Path data = Files.createDirectories(tmp.resolve("dataset"));
+        Path map = Path.of("data/kubicka/00000051/map.osm").toAbsolutePath();
+        Path truth = Path.of("data/kubicka/00000051/ground_truth_route.csv").toAbsolutePath();
+        for (String t : List.of("a", "b")) {
+            Path track = Files.createDirectories(data.resolve("track_" + t));
+            Files.createSymbolicLink(track.resolve("map.osm"), map);
+            Files.createSymbolicLink(track.resolve("ground_truth_route.csv"), truth);
+            Files.copy(trips.resolve(t + ".csv"), track.resolve("track.csv"));
+        }
+        CliRun run = CliRun.of("match", "--dataset", data.toString(), "--variant", "AV,TP", "--no-gpx", "--out",
+                tmp.resolve("ds").toString());
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertEquals(1, run.out().lines().filter(l -> l.startsWith("map ")).count(), "one shared map: " + run.out());
+        List<String> alone = new ArrayList<>();
+        for (String t : List.of("a", "b")) {
+            CliRun one = match(trips.resolve(t + ".csv").toString(), tmp.resolve("one_" + t), "--variant", "AV,TP");
+            assertEquals(ExitCodes.OK, one.exitCode(), one.err());
+            alone.addAll(rowsWithoutTrip(tmp.resolve("one_" + t)));
+        }
+        assertEquals(alone, rowsWithoutTrip(tmp.resolve("ds")));
+        assertTrue(Files.isDirectory(CliRun.latest(tmp.resolve("ds")).resolve("track_a")));
+        assertEquals(ExitCodes.USAGE, CliRun.of("match", "--dataset", data.toString(), "--osm", map.toString(),
+                "--out", tmp.resolve("x").toString()).exitCode());
+    }
 }
