@@ -12,6 +12,7 @@ import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.Route;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.network.TurnRestrictions;
 import io.github.stpiwc.osm.LoadedNetwork;
 import io.github.stpiwc.osm.OsmLoadReport;
 import io.github.stpiwc.report.HtmlReport;
@@ -157,9 +158,9 @@ final class MatchCommand implements Callable<Integer> {
                 List<Job> jobs = matchAll(g.jobs(), network, options);
                 OsmLoadReport load = loaded.report();
                 report.add(String.format(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways "
-                                + "kept, %d cut at missing nodes, %d without two known nodes)", g.osm(), load.segments(),
+                                + "kept, %d cut at missing nodes, %d without two known nodes)%s", g.osm(), load.segments(),
                         load.roadNodes(), profile.cliName(), load.waysKept(), load.waysSeen(), load.waysCut(),
-                        load.waysWithoutNodes()));
+                        load.waysWithoutNodes(), turns(network.turnRestrictions())));
                 for (Job j : jobs) {
                     String prefix = many ? folderOf(j.trip().name(), folders) + "/" : "";
                     if (!noGpx) {
@@ -211,6 +212,16 @@ final class MatchCommand implements Callable<Integer> {
         } catch (IOException e) {
             throw new OutputException(out + ": cannot write (" + e.getMessage() + ")");
         }
+    }
+
+    /** What the map's turn restrictions came to, for the map line; empty when it has none. */
+    static String turns(TurnRestrictions t) {
+        if (t.applied() + t.unresolved() + t.notApplied() == 0) {
+            return "";
+        }
+        return String.format(Locale.ROOT, "; %d turn restrictions for cars applied (%d turns forbidden), %d whose "
+                + "roads are not in the map, %d via a way or incomplete, not applied", t.applied(), t.forbiddenTurns(),
+                t.unresolved(), t.notApplied());
     }
 
     private List<Trajectory> readTrips(TripOptions tripOptions) {

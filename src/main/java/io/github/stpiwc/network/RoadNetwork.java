@@ -23,6 +23,7 @@ public final class RoadNetwork {
     private final String profile;
     private final SegmentGrid grid;
     private volatile STRtree strTree;
+    private volatile TurnRestrictions turns = TurnRestrictions.NONE;
 
     /**
      * @param graph   the road graph, built from {@code nodes} and {@code edges}
@@ -65,6 +66,16 @@ public final class RoadNetwork {
 
     private static Envelope envelopeOf(RoadEdge e) {
         return new Envelope(e.first().lonDeg(), e.second().lonDeg(), e.first().latDeg(), e.second().latDeg());
+    }
+
+    /** The turns the map's turn restrictions forbid; {@link TurnRestrictions#NONE} when it has none. */
+    public TurnRestrictions turnRestrictions() {
+        return turns;
+    }
+
+    /** Sets the turn restrictions, once, while the network is built. */
+    void restrictTurns(TurnRestrictions resolved) {
+        this.turns = resolved;
     }
 
     /** The JGraphT graph: undirected, parallel segments allowed, no self-loops. */

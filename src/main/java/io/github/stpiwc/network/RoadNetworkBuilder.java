@@ -313,8 +313,35 @@ public final class RoadNetworkBuilder {
         }
     }
 
+    private final List<TurnRestriction> restrictions = new ArrayList<>();
+    private int restrictionsNotApplied;
+
+    /** Counts a car turn restriction that is not applied: via a way, or without its members. */
+    public RoadNetworkBuilder restrictionNotApplied() {
+        restrictionsNotApplied++;
+        return this;
+    }
+
+    /** Adds a turn restriction of the map; it is resolved against the segments when the network is built. */
+    public RoadNetworkBuilder restriction(TurnRestriction r) {
+        restrictions.add(r);
+        return this;
+    }
+
+    /** The turn restrictions added. */
+    public int restrictionCount() {
+        return restrictions.size();
+    }
+
     /** The network of the ways added, with its spatial index built. */
     public RoadNetwork build(String profile) {
+        RoadNetwork network = buildNetwork(profile);
+        network.restrictTurns(TurnRestrictions.resolve(restrictions, restrictionsNotApplied, network.nodes(),
+                network.edges()));
+        return network;
+    }
+
+    private RoadNetwork buildNetwork(String profile) {
         for (DeferredWay w : deferred) {
             int n = w.refs.length;
             if (slots.length < n) {

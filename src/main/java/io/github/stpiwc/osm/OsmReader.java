@@ -261,6 +261,10 @@ public final class OsmReader {
         private long[] refs = new long[64];
         private int refCount;
         private final WayTags tags = new WayTags();
+        private boolean inRelation;
+        private long relationId;
+        private final RestrictionTags relationTags = new RestrictionTags();
+        private final RestrictionMembers members = new RestrictionMembers();
 
         Handler(Path file) {
             this.file = file;
@@ -349,12 +353,30 @@ public final class OsmReader {
                     }
                 }
                 case "tag" -> {
-                    String k = inWay ? a.getValue("k") : null;
-                    if (k != null) {
+                    String k = inWay || inRelation ? a.getValue("k") : null;
+                    if (k != null && inWay) {
                         // the value is read only for the keys the profile looks at
                         int slot = WayTags.slot(k);
                         if (slot >= 0) {
                             tags.set(slot, a.getValue("v"));
+                        }
+                    } else if (k != null && RestrictionTags.reads(k)) {
+                        relationTags.set(k, a.getValue("v"));
+                    }
+                }
+                case "relation" -> {
+                    inRelation = true;
+                    relationId = parseId(a, "relation");
+                    relationTags.clear();
+                    members.clear();
+                }
+                case "member" -> {
+                    if (inRelation) {
+                        String ref = a.getValue("ref");
+                        try {
+                            members.add(a.getValue("type"), a.getValue("role"), ref == null ? -1 : Long.parseLong(ref));
+                        } catch (NumberFormatException e) {
+                            throw fail("<member> ref is not a whole number: " + InputException.excerpt(ref));
                         }
                     }
                 }
@@ -365,6 +387,10 @@ public final class OsmReader {
 
         @Override
         public void endElement(String uri, String localName, String qName) {
+            if (inRelation && "relation".equals(qName)) {
+                inRelation = false;
+                members.feed(relationId, relationTags.onlyForCars(), builder::restriction, builder::restrictionNotApplied);
+            }
             if (inWay && "way".equals(qName)) {
                 inWay = false;
                 Oneway oneway = profile.directions(tags);

@@ -1,5 +1,8 @@
 package io.github.stpiwc.osm;
 
+import io.github.stpiwc.network.TurnRestriction;
+import java.util.ArrayList;
+import java.util.List;
 import com.google.protobuf.ByteString;
 import com.google.protobuf.InvalidProtocolBufferException;
 import crosby.binary.Fileformat;
@@ -246,6 +249,9 @@ final class PbfReader {
         int[] refStart = new int[17];
         long[] refs = new long[256];
         int ways;
+        /** The car turn restrictions of the block's relations, and those not expressible. */
+        final List<TurnRestriction> restrictions = new ArrayList<>(0);
+        int restrictionsNotApplied;
 
         void node(long id, double latDeg, double lonDeg) {
             if (nodes == nodeIds.length) {
@@ -332,6 +338,9 @@ final class PbfReader {
                         block, offset), degrees(lonOffset + granularity * node.getLon(), 180, "longitude",
                         node.getId(), block, offset));
             }
+            for (Osmformat.Relation r : g.getRelationsList()) {
+                restriction(r, table, strings, block, offset, out);
+            }
             for (Osmformat.Way w : g.getWaysList()) {
                 out.waysSeen++;
                 tags.clear();
@@ -359,6 +368,52 @@ final class PbfReader {
             }
         }
         return out;
+    }
+
+    /** Adds to the block the car turn restriction a relation makes, if any. */
+    private void restriction(Osmformat.Relation r, String[] table, int strings, int block, long offset, Block out) {
+        RestrictionTags tags = new RestrictionTags();
+        int keys = r.getKeysCount();
+        if (r.getValsCount() != keys) {
+            throw corrupt(block, offset, "relation " + r.getId() + " has " + keys + " keys and " + r.getValsCount()
+                    + " values");
+        }
+        for (int i = 0; i < keys; i++) {
+            int k = r.getKeys(i);
+            int v = r.getVals(i);
+            if (k < 0 || k >= strings || v < 0 || v >= strings) {
+                throw corrupt(block, offset, "relation " + r.getId() + " names string " + Math.max(k, v)
+                        + " of a table of " + strings);
+            }
+            if (RestrictionTags.reads(table[k])) {
+                tags.set(table[k], table[v]);
+            }
+        }
+        Boolean only = tags.onlyForCars();
+        if (only == null) {
+            return;
+        }
+        int n = r.getMemidsCount();
+        if (r.getTypesCount() != n || r.getRolesSidCount() != n) {
+            throw corrupt(block, offset, "relation " + r.getId() + " has members of unequal counts");
+        }
+        RestrictionMembers members = new RestrictionMembers();
+        long id = 0;
+        for (int i = 0; i < n; i++) {
+            id += r.getMemids(i);
+            int role = r.getRolesSid(i);
+            if (role < 0 || role >= strings) {
+                throw corrupt(block, offset, "relation " + r.getId() + " names role " + role + " of a table of "
+                        + strings);
+            }
+            String type = switch (r.getTypes(i)) {
+                case NODE -> "node";
+                case WAY -> "way";
+                case RELATION -> "relation";
+            };
+            members.add(type, table[role], id);
+        }
+        members.feed(r.getId(), only, out.restrictions::add, () -> out.restrictionsNotApplied++);
     }
 
     /**
@@ -402,6 +457,12 @@ final class PbfReader {
             }
             System.arraycopy(b.refs, from, refs, 0, count);
             builder.way(b.wayIds[w], b.highway[w], b.name[w], b.oneway[w], refs, count, 0, 0);
+        }
+        for (TurnRestriction r : b.restrictions) {
+            builder.restriction(r);
+        }
+        for (int i = 0; i < b.restrictionsNotApplied; i++) {
+            builder.restrictionNotApplied();
         }
         counts[0] += b.nodes;
         counts[1] += b.waysSeen;

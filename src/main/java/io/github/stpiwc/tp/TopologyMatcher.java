@@ -235,10 +235,11 @@ public final class TopologyMatcher implements Matcher {
                         : Math.abs(t.position() - f.position()) * router.lengthM(t.edge()) + p.uTurnPenaltyM();
             } else {
                 if (!searched) {
-                    router.searchFrom(f.exit().index(), Math.max(0, bound - toExit));
+                    router.searchFrom(f.exit().index(), f.edge().index(), Math.max(0, bound - toExit));
                     searched = true;
                 }
-                route = toExit + router.distanceM(t.entry().index()) + t.t() * router.lengthM(t.edge());
+                route = toExit + router.distanceToEnter(t.entry().index(), t.edge().index())
+                        + t.t() * router.lengthM(t.edge());
             }
             if (route > bound) {
                 return Double.NEGATIVE_INFINITY;
@@ -354,8 +355,9 @@ public final class TopologyMatcher implements Matcher {
         double toExit = (1 - from.t()) * router.lengthM(from.edge());
         double straight = LocalFrame.distanceM(from.fix().latDeg(), from.fix().lonDeg(), bounding.latDeg(),
                 bounding.lonDeg());
-        router.searchFrom(from.exit().index(), Math.max(0, reachableM(from.fix(), bounding, straight) - toExit));
-        int[] path = router.pathTo(s.entry().index());
+        router.searchFrom(from.exit().index(), from.edge().index(),
+                Math.max(0, reachableM(from.fix(), bounding, straight) - toExit));
+        int[] path = router.pathToEnter(s.entry().index(), s.edge().index());
         if (path == null) {
             return new RouteLeg(true, new int[] {own});
         }
