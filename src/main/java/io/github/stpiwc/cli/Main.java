@@ -5,8 +5,8 @@ import io.github.stpiwc.api.TripTooShortException;
 import io.github.stpiwc.gpx.OutputException;
 import java.io.PrintWriter;
 import java.util.Arrays;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine;
 
 /** The {@code stp-iwc} command line: a thin layer over the library, one subcommand per job. */
 @Command(name = "stp-iwc", mixinStandardHelpOptions = true, version = "stp-iwc 0.1.0",

@@ -1,6 +1,8 @@
 package io.github.stpiwc.cli;
 
 import io.github.stpiwc.api.MapMatching;
+import io.github.stpiwc.api.MatchOptions;
+import io.github.stpiwc.api.TripTooShortException;
 import io.github.stpiwc.eval.Dataset;
 import io.github.stpiwc.gpx.GpxWriter;
 import io.github.stpiwc.gpx.MatchesCsv;
@@ -24,13 +26,15 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
-import io.github.stpiwc.api.MatchOptions;
-import io.github.stpiwc.api.TripTooShortException;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
@@ -38,18 +42,14 @@ import java.util.concurrent.Future;
 import me.tongfei.progressbar.ProgressBar;
 import me.tongfei.progressbar.ProgressBarBuilder;
 import me.tongfei.progressbar.ProgressBarStyle;
-import java.util.List;
-import java.util.Locale;
-import java.util.Map;
-import java.util.concurrent.Callable;
 import org.locationtech.jts.geom.Envelope;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.ParseResult;
 import picocli.CommandLine.Spec;
-import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code match}: matches one trip on one map and writes the GPX files and matches.csv. */
 @Command(name = "match", mixinStandardHelpOptions = true, sortOptions = false,

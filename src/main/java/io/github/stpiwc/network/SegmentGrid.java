@@ -1,9 +1,9 @@
 package io.github.stpiwc.network;
 
 import io.github.stpiwc.geo.LocalFrame;
-import org.locationtech.jts.geom.Envelope;
 import java.util.List;
 import java.util.function.Consumer;
+import org.locationtech.jts.geom.Envelope;
 
 /**
  * A uniform grid over the segments' bounding boxes, in degrees, in compressed row storage: the

@@ -1,8 +1,5 @@
 package io.github.stpiwc.osm;
 
-import io.github.stpiwc.network.TurnRestriction;
-import java.util.ArrayList;
-import java.util.List;
 import com.google.protobuf.ByteString;
 import com.google.protobuf.InvalidProtocolBufferException;
 import crosby.binary.Fileformat;
@@ -10,12 +7,15 @@ import crosby.binary.Osmformat;
 import io.github.stpiwc.InputException;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadNetworkBuilder;
+import io.github.stpiwc.network.TurnRestriction;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayDeque;
+import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 import java.util.concurrent.ExecutionException;

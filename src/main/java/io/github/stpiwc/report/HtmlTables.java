@@ -1,9 +1,9 @@
 package io.github.stpiwc.report;
 
 import io.github.stpiwc.eval.VariantScore;
-import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.Route;
+import io.github.stpiwc.matching.Strategy;
 import java.util.Locale;
 import java.util.Map;
 

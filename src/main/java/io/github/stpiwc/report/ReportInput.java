@@ -1,7 +1,7 @@
 package io.github.stpiwc.report;
 
-import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.MatchResult;
+import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.Trajectory;
 import java.util.Collections;

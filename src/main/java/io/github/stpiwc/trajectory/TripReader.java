@@ -1,9 +1,11 @@
 package io.github.stpiwc.trajectory;
 
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.geo.LocalFrame;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.StringReader;
+import java.math.BigDecimal;
 import java.nio.ByteBuffer;
 import java.nio.CharBuffer;
 import java.nio.charset.CoderResult;
@@ -297,7 +299,7 @@ public final class TripReader {
             GpsFix a = fixes.get(i - 1);
             GpsFix b = fixes.get(i);
             double dt = a.secondsTo(b);
-            double d = io.github.stpiwc.geo.LocalFrame.distanceM(a.latDeg(), a.lonDeg(), b.latDeg(), b.lonDeg());
+            double d = LocalFrame.distanceM(a.latDeg(), a.lonDeg(), b.latDeg(), b.lonDeg());
             // only moving fixes say anything: below 2 m/s GPS noise dominates
             if (Double.isNaN(b.speedMps()) || !(dt > 0) || d / dt < 2 || b.speedMps() <= 0) {
                 continue;
@@ -336,7 +338,7 @@ public final class TripReader {
             String t = r.get(l.time);
             time = Timestamps.parse(t, options.zone(), options.epochUnit());
             if (epochSeen[0] == null && Timestamps.isEpoch(t)) {
-                epochSeen[0] = options.epochUnit().of(new java.math.BigDecimal(t.trim()));
+                epochSeen[0] = options.epochUnit().of(new BigDecimal(t.trim()));
             }
         }
         double speed = Double.NaN;

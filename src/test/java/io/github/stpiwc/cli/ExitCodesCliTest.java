@@ -9,8 +9,8 @@ import java.io.StringWriter;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.junit.jupiter.api.Test;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine;
 
 /** Only the command line's own mistakes are exit 2; a failure inside is exit 1, its trace under --debug. */
 class ExitCodesCliTest {

@@ -1,11 +1,11 @@
 package io.github.stpiwc.cli;
 
-import io.github.stpiwc.gpx.Gpx11Schema;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.stpiwc.Fixtures;
+import io.github.stpiwc.gpx.Gpx11Schema;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

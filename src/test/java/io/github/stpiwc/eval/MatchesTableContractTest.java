@@ -2,9 +2,9 @@ package io.github.stpiwc.eval;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.cli.Main;
 import io.github.stpiwc.matching.Strategy;
-import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;

@@ -15,6 +15,8 @@ import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.GpsFix;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -110,11 +112,11 @@ class RouteJudgeTest {
             nearest[f.index()] = judge.nearestTrueSegment(f);
         }
         RoadEdge[] chosen = {way(10), way(20), null, null};
-        List<SegmentChoice> choices = new java.util.ArrayList<>();
+        List<SegmentChoice> choices = new ArrayList<>();
         for (int i = 0; i < fixes.length; i++) {
             choices.add(new Chosen(fixes[i], chosen[i], 0));
         }
-        VariantScore s = Evaluator.score("t", "x", judge, nearest, choices, new java.util.ArrayList<>());
+        VariantScore s = Evaluator.score("t", "x", judge, nearest, choices, new ArrayList<>());
         assertEquals(3, s.judged());
         assertEquals(1, s.unjudged());
         assertEquals(2, s.unmatched());
@@ -178,7 +180,7 @@ class RouteJudgeTest {
 
     private int[] nearest(List<MatchedPoint> points) {
         int[] out = new int[10];
-        java.util.Arrays.fill(out, -1);
+        Arrays.fill(out, -1);
         for (MatchedPoint p : points) {
             out[p.fix().index()] = judge.nearestTrueSegment(p.fix());
         }

@@ -7,6 +7,7 @@ import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.geo.Planar;
+import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNode;
@@ -56,7 +57,7 @@ class RouteOfRecordedTripTest {
             }
             for (int k = 0; k < p.size(); k++) {
                 RoadEdge e = p.segment(NETWORK, k);
-                assertTrue(e.oneway() == io.github.stpiwc.network.Oneway.NO || e.drivingSource() == source(p, k),
+                assertTrue(e.oneway() == Oneway.NO || e.drivingSource() == source(p, k),
                         "oneway " + e + " driven against its direction");
             }
         }

@@ -1,18 +1,18 @@
 package io.github.stpiwc.report;
 
+import io.github.stpiwc.api.MapMatching;
+import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.eval.Evaluator;
 import io.github.stpiwc.eval.GroundTruth;
 import io.github.stpiwc.eval.TrackReport;
-import io.github.stpiwc.api.MapMatching;
-import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
+import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripOptions;
 import io.github.stpiwc.trajectory.TripReader;
-import io.github.stpiwc.trajectory.Trajectory;
 import java.nio.file.Path;
 import java.util.EnumSet;
 import java.util.Map;

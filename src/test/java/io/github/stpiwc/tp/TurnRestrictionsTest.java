@@ -14,11 +14,14 @@ import io.github.stpiwc.network.TurnRestrictions;
 import io.github.stpiwc.osm.RoadProfile;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripOptions;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
@@ -94,10 +97,10 @@ class TurnRestrictionsTest {
         assertEquals(List.of("West Road", "North East Lane"), roads(tp(n, "fork_trace.csv", lag)));
     }
 
-    @org.junit.jupiter.api.Test
-    void aRestrictionViaAWayOrOfAnotherMapIsCountedNotApplied(@org.junit.jupiter.api.io.TempDir Path tmp)
+    @Test
+    void aRestrictionViaAWayOrOfAnotherMapIsCountedNotApplied(@TempDir Path tmp)
             throws Exception {
-        String fork = java.nio.file.Files.readString(DIR.resolve("fork.osm"));
+        String fork = Files.readString(DIR.resolve("fork.osm"));
         String relations = """
                   <relation id="20" version="1">
                     <member type="way" ref="1" role="from"/>
@@ -119,7 +122,7 @@ class TurnRestrictionsTest {
                   </relation>
                 </osm>
                 """;
-        Path map = java.nio.file.Files.writeString(tmp.resolve("m.osm"), fork.replace("</osm>\n", relations));
+        Path map = Files.writeString(tmp.resolve("m.osm"), fork.replace("</osm>\n", relations));
         TurnRestrictions t = map(map.toAbsolutePath().toString()).turnRestrictions();
         assertEquals(0, t.applied());
         assertEquals(1, t.notApplied(), "via a way");
