@@ -98,7 +98,8 @@ public final class GpxWriter {
         x.writeEndElement();
     }
 
-    private static void element(XMLStreamWriter x, String name, String text) throws XMLStreamException {
+    /** An element holding text only. */
+    static void element(XMLStreamWriter x, String name, String text) throws XMLStreamException {
         x.writeStartElement(name);
         x.writeCharacters(text);
         x.writeEndElement();

@@ -94,17 +94,8 @@ public final class RouteFiles {
                     g.writeObjectFieldStart("geometry");
                     g.writeStringField("type", "LineString");
                     g.writeArrayFieldStart("coordinates");
-                    RoadNode previous = null;
-                    for (int k = 0; k < p.size(); k++) {
-                        RoadEdge e = p.segment(network, k);
-                        boolean fwd = p.inWayOrder(k);
-                        for (RoadNode n : fwd ? new RoadNode[] {e.first(), e.second()}
-                                : new RoadNode[] {e.second(), e.first()}) {
-                            if (n != previous) {
-                                position(g, n.lonDeg(), n.latDeg());
-                                previous = n;
-                            }
-                        }
+                    for (RoadNode n : p.vertices(network)) {
+                        position(g, n.lonDeg(), n.latDeg());
                     }
                     g.writeEndArray();
                     g.writeEndObject();
@@ -168,23 +159,14 @@ public final class RouteFiles {
             String code = result.strategy().code();
             if (route != null) {
                 x.writeStartElement("trk");
-                element(x, "name", code + " route");
-                element(x, "desc", route.parts().size() + " part(s), " + metres(route.lengthM(network)) + " m");
+                GpxWriter.element(x, "name", code + " route");
+                GpxWriter.element(x, "desc", route.parts().size() + " part(s), " + metres(route.lengthM(network)) + " m");
                 for (Route.Part p : route.parts()) {
                     x.writeStartElement("trkseg");
-                    RoadNode previous = null;
-                    for (int k = 0; k < p.size(); k++) {
-                        RoadEdge e = p.segment(network, k);
-                        boolean fwd = p.inWayOrder(k);
-                        for (RoadNode n : fwd ? new RoadNode[] {e.first(), e.second()}
-                                : new RoadNode[] {e.second(), e.first()}) {
-                            if (n != previous) {
-                                x.writeEmptyElement("trkpt");
-                                x.writeAttribute("lat", snapped(n.latDeg()));
-                                x.writeAttribute("lon", snapped(n.lonDeg()));
-                                previous = n;
-                            }
-                        }
+                    for (RoadNode n : p.vertices(network)) {
+                        x.writeEmptyElement("trkpt");
+                        x.writeAttribute("lat", snapped(n.latDeg()));
+                        x.writeAttribute("lon", snapped(n.lonDeg()));
                     }
                     x.writeEndElement();
                 }
@@ -192,7 +174,7 @@ public final class RouteFiles {
                 x.writeCharacters("\n");
             }
             x.writeStartElement("trk");
-            element(x, "name", code + " snapped fixes");
+            GpxWriter.element(x, "name", code + " snapped fixes");
             x.writeStartElement("trkseg");
             for (MatchedPoint m : result.points()) {
                 SnappedPosition s = SnappedPosition.of(m);
@@ -203,9 +185,9 @@ public final class RouteFiles {
                 x.writeAttribute("lat", snapped(s.latDeg()));
                 x.writeAttribute("lon", snapped(s.lonDeg()));
                 if (m.fix().hasTime()) {
-                    element(x, "time", DateTimeFormatter.ISO_INSTANT.format(m.fix().time()));
+                    GpxWriter.element(x, "time", DateTimeFormatter.ISO_INSTANT.format(m.fix().time()));
                 }
-                element(x, "name", Integer.toString(m.fix().index()));
+                GpxWriter.element(x, "name", Integer.toString(m.fix().index()));
                 x.writeEndElement();
             }
             x.writeEndElement();
@@ -218,12 +200,6 @@ public final class RouteFiles {
         } catch (XMLStreamException e) {
             throw new IOException("cannot write " + file + ": " + e.getMessage(), e);
         }
-    }
-
-    private static void element(XMLStreamWriter x, String name, String text) throws XMLStreamException {
-        x.writeStartElement(name);
-        x.writeCharacters(text);
-        x.writeEndElement();
     }
 
     /** A snapped coordinate: 9 decimals (0.1 mm), so that it still lies on its segment. */

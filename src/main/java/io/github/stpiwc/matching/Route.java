@@ -3,6 +3,7 @@ package io.github.stpiwc.matching;
 import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.network.RoadNode;
 import java.time.Instant;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -58,6 +59,21 @@ public record Route(Strategy strategy, List<Part> parts) {
         /** Whether the k-th segment is driven in way order. */
         public boolean inWayOrder(int k) {
             return (driven[k] & 1) == 0;
+        }
+
+        /** The nodes it passes, in travel order, each once where two segments meet. */
+        public List<RoadNode> vertices(RoadNetwork network) {
+            List<RoadNode> out = new ArrayList<>(driven.length + 1);
+            for (int k = 0; k < driven.length; k++) {
+                RoadEdge e = segment(network, k);
+                RoadNode from = inWayOrder(k) ? e.first() : e.second();
+                RoadNode to = inWayOrder(k) ? e.second() : e.first();
+                if (out.isEmpty() || out.get(out.size() - 1) != from) {
+                    out.add(from);
+                }
+                out.add(to);
+            }
+            return out;
         }
 
         /** Its length: the sum of its segments' lengths [m]. */
