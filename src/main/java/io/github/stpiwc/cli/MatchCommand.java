@@ -2,15 +2,14 @@ package io.github.stpiwc.cli;
 
 import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchOptions;
+import io.github.stpiwc.api.TripBatch;
 import io.github.stpiwc.api.TripTooShortException;
 import io.github.stpiwc.eval.Dataset;
-import io.github.stpiwc.gpx.GpxWriter;
 import io.github.stpiwc.gpx.MatchesCsv;
 import io.github.stpiwc.gpx.OutputDirectory;
 import io.github.stpiwc.gpx.OutputException;
-import io.github.stpiwc.gpx.RouteFiles;
+import io.github.stpiwc.gpx.RunFiles;
 import io.github.stpiwc.matching.MatchResult;
-import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.Route;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
@@ -35,10 +34,6 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.Callable;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
 import me.tongfei.progressbar.ProgressBar;
 import me.tongfei.progressbar.ProgressBarBuilder;
 import me.tongfei.progressbar.ProgressBarStyle;
@@ -164,16 +159,9 @@ final class MatchCommand implements Callable<Integer> {
                 for (Job j : jobs) {
                     String prefix = many ? folderOf(j.trip().name(), folders) + "/" : "";
                     if (!noGpx) {
-                        for (MatchResult r : j.results().values()) {
-                            for (MatchedPoint p : r.points()) {
-                                if (p.isMatched()) {
-                                    GpxWriter.write(dir.stage(prefix + GpxWriter.fileName(dir.stamp(), p)), p);
-                                    files++;
-                                }
-                            }
-                        }
+                        files += RunFiles.writeCandidates(dir, prefix, j.results());
                     }
-                    for (String name : writeRoutes(dir, prefix, j.results(), network)) {
+                    for (String name : RunFiles.writeRoutes(dir, prefix, j.results(), network)) {
                         if (!many) {
                             written.add(name);
                         }
@@ -310,44 +298,17 @@ final class MatchCommand implements Callable<Integer> {
 
     /** Matches every trip, {@link #threads} at once, with a progress bar for many trips on a console. */
     private List<Job> matchAll(List<Job> jobs, RoadNetwork network, MatchOptions options) {
-        if (jobs.size() == 1 || threads == 1) {
-            List<Job> done = new ArrayList<>();
-            try (ProgressBar bar = progressBar(jobs.size())) {
-                for (Job j : jobs) {
-                    done.add(new Job(j.trip(), j.strategies(), MapMatching.match(network, j.trip(), j.strategies(),
-                            options)));
-                    step(bar);
-                }
-            }
-            return done;
+        List<TripBatch.Task> tasks = new ArrayList<>();
+        for (Job j : jobs) {
+            tasks.add(new TripBatch.Task(j.trip(), j.strategies()));
         }
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, jobs.size()));
+        List<Job> done = new ArrayList<>();
         try (ProgressBar bar = progressBar(jobs.size())) {
-            List<Future<Job>> futures = new ArrayList<>();
-            for (Job j : jobs) {
-                futures.add(pool.submit(() -> {
-                    Job d = new Job(j.trip(), j.strategies(), MapMatching.match(network, j.trip(), j.strategies(),
-                            options));
-                    step(bar);
-                    return d;
-                }));
+            for (TripBatch.Done d : TripBatch.match(network, tasks, options, threads, () -> step(bar))) {
+                done.add(new Job(d.trip(), jobs.get(done.size()).strategies(), d.results()));
             }
-            List<Job> done = new ArrayList<>();
-            for (Future<Job> f : futures) {
-                done.add(f.get());
-            }
-            return done;
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted while matching", e);
-        } catch (ExecutionException e) {
-            if (e.getCause() instanceof RuntimeException re) {
-                throw re;
-            }
-            throw new IllegalStateException(e.getCause());
-        } finally {
-            pool.shutdownNow();
         }
+        return done;
     }
 
     private static void step(ProgressBar bar) {
@@ -377,40 +338,6 @@ final class MatchCommand implements Callable<Integer> {
             name = base + "_" + k;
         }
         return name;
-    }
-
-    /**
-     * Writes the route files: for the strategies with a path {@code route.csv}, {@code route.geojson}
-     * and {@code <variant>_route.gpx}; for the others {@code <variant>_snapped.gpx}.
-     *
-     * @return the names written
-     */
-    private static List<String> writeRoutes(OutputDirectory dir, String prefix, Map<Strategy, MatchResult> results,
-                                            RoadNetwork network) throws IOException {
-        List<String> names = new ArrayList<>();
-        List<Route> routes = new ArrayList<>();
-        List<MatchResult> withRoute = new ArrayList<>();
-        for (MatchResult r : results.values()) {
-            if (Route.hasRoute(r)) {
-                Route route = Route.of(r);
-                routes.add(route);
-                withRoute.add(r);
-                String name = r.strategy().code() + "_route.gpx";
-                RouteFiles.writeGpx(dir.stage(prefix + name), route, r, network);
-                names.add(name);
-            } else {
-                String name = r.strategy().code() + "_snapped.gpx";
-                RouteFiles.writeGpx(dir.stage(prefix + name), null, r, network);
-                names.add(name);
-            }
-        }
-        if (!routes.isEmpty()) {
-            RouteFiles.writeCsv(dir.stage(prefix + "route.csv"), routes, network);
-            RouteFiles.writeGeoJson(dir.stage(prefix + "route.geojson"), routes, withRoute, network);
-            names.add(0, "route.geojson");
-            names.add(0, "route.csv");
-        }
-        return names;
     }
 
     /**
