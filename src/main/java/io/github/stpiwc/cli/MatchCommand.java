@@ -75,8 +75,7 @@ final class MatchCommand implements Callable<Integer> {
     Path trip = SAMPLE_TRIP;
 
     @Option(names = "--dataset", paramLabel = "DIR",
-            description = "Instead of --osm and --trip: a folder of track folders, each with map.osm, track.csv and "
-                    + "ground_truth_route.csv "
+            description = "Instead of --osm and --trip: a folder of track folders, each with map.osm and track.csv "
                     + "(the Kubicka layout, as evaluate --dataset reads it); tracks that share a map file load it "
                     + "once, and each track gets its own folder in the run.")
     Path dataset;
@@ -224,7 +223,7 @@ final class MatchCommand implements Callable<Integer> {
     private List<Group> datasetGroups(Set<Strategy> variants, TripOptions tripOptions, PrintWriter stderr) {
         Map<Path, List<Job>> byMap = new LinkedHashMap<>();
         Map<Path, Path> mapOf = new HashMap<>();
-        for (Dataset.Track track : Dataset.tracks(dataset, null, null)) {
+        for (Dataset.Track track : Dataset.tracks(dataset, null, null, false)) {
             List<Trajectory> named = new ArrayList<>();
             List<Trajectory> read = MapMatching.readTrips(track.trip(), tripOptions);
             for (Trajectory t : read) {

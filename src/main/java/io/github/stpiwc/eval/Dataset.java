@@ -44,6 +44,14 @@ public final class Dataset {
      * @throws InputException when the folder cannot be listed, a track asked is missing, or none is left
      */
     public static List<Track> tracks(Path dir, List<String> only, List<String> exclude) {
+        return tracks(dir, only, exclude, true);
+    }
+
+    /**
+     * The tracks of a folder, by name; without {@code truthNeeded}, folders without a true route
+     * count too (to match, not to evaluate).
+     */
+    public static List<Track> tracks(Path dir, List<String> only, List<String> exclude, boolean truthNeeded) {
         if (!Files.isDirectory(dir)) {
             throw new InputException(dir, 0, 0, "not a folder");
         }
@@ -53,7 +61,7 @@ public final class Dataset {
                 String name = p.getFileName().toString();
                 if ((only == null || only.contains(name)) && (exclude == null || !exclude.contains(name))
                         && Files.exists(p.resolve(MAP)) && Files.exists(p.resolve(TRIP))
-                        && Files.exists(p.resolve(TRUTH))) {
+                        && (!truthNeeded || Files.exists(p.resolve(TRUTH)))) {
                     out.add(new Track(name, p.resolve(MAP), p.resolve(TRIP), p.resolve(TRUTH)));
                 }
             }
@@ -70,7 +78,8 @@ public final class Dataset {
             }
         }
         if (out.isEmpty()) {
-            throw new InputException(dir, 0, 0, "no track folder with " + MAP + ", " + TRIP + " and " + TRUTH);
+            throw new InputException(dir, 0, 0, "no track folder with " + MAP + ", " + TRIP
+                    + (truthNeeded ? " and " + TRUTH : ""));
         }
         return out;
     }

@@ -150,7 +150,10 @@ class ManyTripsCliTest {
         for (String t : List.of("a", "b")) {
             Path track = Files.createDirectories(data.resolve("track_" + t));
             Files.createSymbolicLink(track.resolve("map.osm"), map);
-            Files.createSymbolicLink(track.resolve("ground_truth_route.csv"), truth);
+            if (t.equals("a")) {
+                // a true route is not needed to match
+                Files.createSymbolicLink(track.resolve("ground_truth_route.csv"), truth);
+            }
             Files.copy(trips.resolve(t + ".csv"), track.resolve("track.csv"));
         }
         CliRun run = CliRun.of("match", "--dataset", data.toString(), "--variant", "AV,TP", "--no-gpx", "--out",
