@@ -1,23 +1,21 @@
 package io.github.stpiwc.network;
 
-import org.jgrapht.graph.DefaultEdge;
-
 /**
  * A road segment: the edge between two consecutive nodes of a kept OSM way (spec section 2).
- * Equality is identity, as JGraphT needs for the parallel edges of a {@code Multigraph}. It is a
- * {@link DefaultEdge} so that the graph keeps its ends in the segment itself rather than in an
- * object of its own for each segment.
+ * Equality is identity, as JGraphT needs for the parallel edges of a {@code Multigraph}. The tags
+ * of its way are shared with every segment of the same tags, so that a segment costs 40 bytes of
+ * heap: a region's millions of segments are all in memory. It is no JGraphT {@code DefaultEdge}
+ * (8 bytes more a segment); the graph, built only when asked for ({@link RoadNetwork#graph()}),
+ * keeps the ends itself.
  */
-public final class RoadEdge extends DefaultEdge {
+public final class RoadEdge {
 
     private final int index;
     private final long wayId;
     private final int segmentIndex;
     private final RoadNode first;
     private final RoadNode second;
-    private final String highway;
-    private final String name;
-    private final Oneway oneway;
+    private final WayTags way;
 
     /**
      * @param index        dense index of the segment in its network, from 0
@@ -31,14 +29,17 @@ public final class RoadEdge extends DefaultEdge {
      */
     public RoadEdge(int index, long wayId, int segmentIndex, RoadNode first, RoadNode second,
                     String highway, String name, Oneway oneway) {
+        this(index, wayId, segmentIndex, first, second, new WayTags(highway, name, oneway));
+    }
+
+    /** A segment whose tags other segments share. */
+    RoadEdge(int index, long wayId, int segmentIndex, RoadNode first, RoadNode second, WayTags way) {
         this.index = index;
         this.wayId = wayId;
         this.segmentIndex = segmentIndex;
         this.first = first;
         this.second = second;
-        this.highway = highway;
-        this.name = name;
-        this.oneway = oneway;
+        this.way = way;
     }
 
     public int index() {
@@ -64,30 +65,30 @@ public final class RoadEdge extends DefaultEdge {
     }
 
     public String highway() {
-        return highway;
+        return way.highway();
     }
 
     public String name() {
-        return name;
+        return way.name();
     }
 
     public Oneway oneway() {
-        return oneway;
+        return way.oneway();
     }
 
     /** Whether only one direction may be driven. */
     public boolean isOneway() {
-        return oneway != Oneway.NO;
+        return way.oneway() != Oneway.NO;
     }
 
     /** The node a oneway road is entered at; way order for a two-way road. */
     public RoadNode drivingSource() {
-        return oneway == Oneway.BACKWARD ? second : first;
+        return way.oneway() == Oneway.BACKWARD ? second : first;
     }
 
     /** The node a oneway road is left at; way order for a two-way road. */
     public RoadNode drivingTarget() {
-        return oneway == Oneway.BACKWARD ? first : second;
+        return way.oneway() == Oneway.BACKWARD ? first : second;
     }
 
     /** Deterministic order for ties (spec section 8): lower (way id, segment index) first. */

@@ -10,14 +10,15 @@ import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.index.strtree.STRtree;
 
 /**
- * The road network of spec section 2: a JGraphT {@link Multigraph} of road segments, with its
- * nodes and segments also held in dense lists, and the segments in a spatial index (a uniform grid
- * over their bounding boxes in degrees, or on request a JTS {@link STRtree}) so that the candidates
- * of a window are found without scanning the whole graph.
+ * The road network of spec section 2: its nodes and segments in dense lists, and the segments in a
+ * spatial index (a uniform grid over their bounding boxes in degrees, or on request a JTS
+ * {@link STRtree}) so that the candidates of a window are found without scanning the whole graph.
+ * The JGraphT {@link Multigraph} of the thesis is built from the lists when first asked for
+ * ({@link #graph()}); matching never asks for it, so a region's map holds no graph.
  */
 public final class RoadNetwork {
 
-    private final Multigraph<RoadNode, RoadEdge> graph;
+    private volatile Multigraph<RoadNode, RoadEdge> graph;
     private final List<RoadNode> nodes;
     private final List<RoadEdge> edges;
     private final String profile;
@@ -35,9 +36,13 @@ public final class RoadNetwork {
         this(graph, nodes, edges, profile, SegmentGrid.of(nodes, edges));
     }
 
-    /** The same, with the grid of the segments already built. */
-    RoadNetwork(Multigraph<RoadNode, RoadEdge> graph, List<RoadNode> nodes, List<RoadEdge> edges, String profile,
-                SegmentGrid grid) {
+    /** The same, with the grid of the segments already built and the graph built on first use. */
+    RoadNetwork(List<RoadNode> nodes, List<RoadEdge> edges, String profile, SegmentGrid grid) {
+        this(null, nodes, edges, profile, grid);
+    }
+
+    private RoadNetwork(Multigraph<RoadNode, RoadEdge> graph, List<RoadNode> nodes, List<RoadEdge> edges,
+                        String profile, SegmentGrid grid) {
         this.graph = graph;
         this.nodes = Collections.unmodifiableList(nodes);
         this.edges = Collections.unmodifiableList(edges);
@@ -67,9 +72,34 @@ public final class RoadNetwork {
         return new Envelope(e.first().lonDeg(), e.second().lonDeg(), e.first().latDeg(), e.second().latDeg());
     }
 
-    /** The JGraphT graph: undirected, parallel segments allowed, no self-loops. */
+    /**
+     * The JGraphT graph: undirected, parallel segments allowed, no self-loops; its vertices are
+     * {@link #nodes()} and its edges {@link #edges()}, each in index order. Built on the first call
+     * (once, whichever thread asks), then kept: on a region's map it costs over 200 bytes a segment.
+     */
     public Multigraph<RoadNode, RoadEdge> graph() {
-        return graph;
+        Multigraph<RoadNode, RoadEdge> g = graph;
+        if (g == null) {
+            synchronized (this) {
+                g = graph;
+                if (g == null) {
+                    g = new Multigraph<>(null, null, false);
+                    for (RoadNode n : nodes) {
+                        g.addVertex(n);
+                    }
+                    for (RoadEdge e : edges) {
+                        g.addEdge(e.first(), e.second(), e);
+                    }
+                    graph = g;
+                }
+            }
+        }
+        return g;
+    }
+
+    /** Whether {@link #graph()} has been built: a probe for the tests that matching never builds it. */
+    boolean graphBuilt() {
+        return graph != null;
     }
 
     /** Every vertex, indexed by {@link RoadNode#index()}. */

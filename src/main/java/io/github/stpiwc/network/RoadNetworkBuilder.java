@@ -11,18 +11,20 @@ import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.ThreadPoolExecutor;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.Future;
-import org.jgrapht.graph.Multigraph;
 
 /**
  * Builds a {@link RoadNetwork} from ways (spec section 2): one segment per pair of consecutive
  * nodes; a way is cut where it references an unknown node, and a repeated node splits it (no
- * self-loops). Only nodes used by a segment become vertices.
+ * self-loops). Only nodes used by a segment become vertices. OSM node ids are looked up only here,
+ * while loading; the network keeps each vertex's id in its {@link RoadNode}.
  *
  * <p>The thread that feeds the builder only decides: which nodes become vertices and which pairs
  * become segments, written to primitive arrays, from which it also builds the spatial grid. A
- * writer thread makes the {@link RoadNode} and {@link RoadEdge} objects and fills the JGraphT graph,
- * in batches handed over as ways arrive, so that a reader that streams a file overlaps parsing with
- * building the graph; {@link #build} waits for it. One builder is fed from one thread.
+ * writer thread makes the {@link RoadNode} and {@link RoadEdge} objects (each combination of a
+ * way's tags once, in a {@link WayTags} its segments share), in batches handed over as ways arrive, so that a reader
+ * that streams a file overlaps parsing with making them; {@link #build} waits for it. No JGraphT
+ * graph is built: {@link RoadNetwork#graph()} builds it when asked. One builder is fed from one
+ * thread.
  */
 public final class RoadNetworkBuilder {
 
@@ -52,9 +54,11 @@ public final class RoadNetworkBuilder {
     private int[] slots = new int[64];
 
     // the writer's side
-    private final Multigraph<RoadNode, RoadEdge> graph = new Multigraph<>(null, null, false);
     private final List<RoadNode> nodes = new ArrayList<>();
     private final List<RoadEdge> edges = new ArrayList<>();
+    private final Map<WayTags, WayTags> tags = new HashMap<>();
+    /** The tags of way w, made with its first segment. */
+    private final List<WayTags> ways = new ArrayList<>();
     private ExecutorService writer;
     private final List<Future<?>> written = new ArrayList<>();
 
@@ -245,7 +249,7 @@ public final class RoadNetworkBuilder {
             // one thread runs the batches in order; it ends when idle, should a read fail and never build
             ThreadPoolExecutor single = new ThreadPoolExecutor(1, 1, 1, TimeUnit.SECONDS, new LinkedBlockingQueue<>(),
                     r -> {
-                        Thread t = new Thread(r, "road-graph-writer");
+                        Thread t = new Thread(r, "road-network-writer");
                         t.setDaemon(true);
                         return t;
                     });
@@ -300,15 +304,16 @@ public final class RoadNetworkBuilder {
             for (int v = fromVertex; v < toVertex; v++) {
                 RoadNode n = new RoadNode(v, osmId[v], lat[v], lon[v]);
                 nodes.add(n);
-                graph.addVertex(n);
             }
             for (int s = fromSegment; s < toSegment; s++) {
                 int w = way[s];
-                RoadNode a = nodes.get(first[s]);
-                RoadNode b = nodes.get(second[s]);
-                RoadEdge e = new RoadEdge(s, wayId[w], position[s], a, b, highway[w], name[w], oneway[w]);
-                edges.add(e);
-                graph.addEdge(a, b, e);
+                // a way's segments are consecutive: its tags are made with its first segment
+                if (w == ways.size()) {
+                    WayTags t = new WayTags(highway[w], name[w], oneway[w]);
+                    ways.add(tags.computeIfAbsent(t, k -> k));
+                }
+                edges.add(new RoadEdge(s, wayId[w], position[s], nodes.get(first[s]), nodes.get(second[s]),
+                        ways.get(w)));
             }
         }
     }
@@ -327,7 +332,7 @@ public final class RoadNetworkBuilder {
         }
         deferred.clear();
         handOver();
-        // the grid is built from the arrays here while the writer finishes the graph
+        // the grid is built from the arrays here while the writer finishes the objects
         SegmentGrid grid = new SegmentGrid(segmentCount, Arrays.copyOf(segmentFirst, segmentCount),
                 Arrays.copyOf(segmentSecond, segmentCount), Arrays.copyOf(vertexLat, vertexCount),
                 Arrays.copyOf(vertexLon, vertexCount));
@@ -338,14 +343,16 @@ public final class RoadNetworkBuilder {
                 }
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
-                throw new IllegalStateException("interrupted while building the road graph", e);
+                throw new IllegalStateException("interrupted while building the road network", e);
             } catch (ExecutionException e) {
-                throw new IllegalStateException("cannot build the road graph: " + e.getCause(), e.getCause());
+                throw new IllegalStateException("cannot build the road network: " + e.getCause(), e.getCause());
             } finally {
                 writer.shutdown();
                 writer = null;
             }
         }
-        return new RoadNetwork(graph, nodes, edges, profile, grid);
+        ways.clear();
+        tags.clear();
+        return new RoadNetwork(nodes, edges, profile, grid);
     }
 }

@@ -7,11 +7,13 @@ import java.util.function.Consumer;
 
 /**
  * A uniform grid over the segments' bounding boxes, in degrees, in compressed row storage: the
- * cell starts, and per cell the indices of its segments next to their boxes and the cell where
- * each box begins, so that a query reads each cell's entries from contiguous memory without
- * touching a segment object. Built in linear time from primitive arrays. A query visits each
- * segment once, in the first cell where its box and the query box overlap, so it needs no
- * per-query state and is safe to share between threads.
+ * cell starts and per cell the indices of its segments, next to each segment's box in floats
+ * rounded outwards, so that a query passes over most entries without touching a segment object
+ * (about 26 bytes a segment in all). The box in floats only lets through a little more than the
+ * exact box; the exact box, from the segment's nodes, then decides as it did with boxes in
+ * doubles. Built in linear time from primitive arrays. A query visits each segment once, in the
+ * first cell where its box and the query box overlap, so it needs no per-query state and is safe
+ * to share between threads.
  */
 final class SegmentGrid {
 
@@ -30,12 +32,10 @@ final class SegmentGrid {
     private final int cols;
     private final int rows;
     private final int[] cellStart;
-    /** Entry k of a cell: segment {@code items[k]}, its box {@code box[4k..4k+3]} (min lon, max lon, min lat, max lat). */
+    /** The segment of each entry, cell after cell. */
     private final int[] items;
-    private final double[] box;
-    /** The column and row of the cell where entry k's box begins. */
-    private final int[] firstCol;
-    private final int[] firstRow;
+    /** Segment s's box {@code segmentBox[4s..4s+3]} (min lon, max lon, min lat, max lat), rounded outwards. */
+    private final float[] segmentBox;
 
     /** The grid of the segments of a network, read from its lists. */
     static SegmentGrid of(List<RoadNode> nodes, List<RoadEdge> edges) {
@@ -63,6 +63,7 @@ final class SegmentGrid {
      */
     SegmentGrid(int segments, int[] first, int[] second, double[] lat, double[] lon) {
         double[] segBox = new double[4 * segments];
+        this.segmentBox = new float[4 * segments];
         double x0 = Double.POSITIVE_INFINITY;
         double y0 = Double.POSITIVE_INFINITY;
         double x1 = Double.NEGATIVE_INFINITY;
@@ -74,6 +75,10 @@ final class SegmentGrid {
             segBox[4 * s + 1] = Math.max(lon[a], lon[b]);
             segBox[4 * s + 2] = Math.min(lat[a], lat[b]);
             segBox[4 * s + 3] = Math.max(lat[a], lat[b]);
+            segmentBox[4 * s] = floatBelow(segBox[4 * s]);
+            segmentBox[4 * s + 1] = floatAbove(segBox[4 * s + 1]);
+            segmentBox[4 * s + 2] = floatBelow(segBox[4 * s + 2]);
+            segmentBox[4 * s + 3] = floatAbove(segBox[4 * s + 3]);
             x0 = Math.min(x0, segBox[4 * s]);
             x1 = Math.max(x1, segBox[4 * s + 1]);
             y0 = Math.min(y0, segBox[4 * s + 2]);
@@ -114,27 +119,30 @@ final class SegmentGrid {
             count[i + 1] += count[i];
         }
         this.cellStart = count.clone();
-        int entries = count[cells];
-        this.items = new int[entries];
-        this.box = new double[4 * entries];
-        this.firstCol = new int[entries];
-        this.firstRow = new int[entries];
+        this.items = new int[count[cells]];
         int[] fill = count;
         for (int s = 0; s < segments; s++) {
             int cx0 = col(segBox[4 * s]);
             int cx1 = col(segBox[4 * s + 1]);
-            int cy0 = row(segBox[4 * s + 2]);
             int cy1 = row(segBox[4 * s + 3]);
-            for (int cy = cy0; cy <= cy1; cy++) {
+            for (int cy = row(segBox[4 * s + 2]); cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
-                    int k = fill[cy * cols + cx]++;
-                    items[k] = s;
-                    System.arraycopy(segBox, 4 * s, box, 4 * k, 4);
-                    firstCol[k] = cx0;
-                    firstRow[k] = cy0;
+                    items[fill[cy * cols + cx]++] = s;
                 }
             }
         }
+    }
+
+    /** The greatest float not above a value. */
+    private static float floatBelow(double v) {
+        float f = (float) v;
+        return f > v ? Math.nextDown(f) : f;
+    }
+
+    /** The least float not below a value. */
+    private static float floatAbove(double v) {
+        float f = (float) v;
+        return f < v ? Math.nextUp(f) : f;
     }
 
     /** The bounding box of every segment, x longitude and y latitude [deg]; empty when there is none. */
@@ -168,13 +176,25 @@ final class SegmentGrid {
             for (int cx = qx0; cx <= qx1; cx++) {
                 int cell = cy * cols + cx;
                 for (int k = cellStart[cell]; k < cellStart[cell + 1]; k++) {
-                    int b = 4 * k;
-                    if (box[b + 1] < qMinLon || box[b] > qMaxLon || box[b + 3] < qMinLat || box[b + 2] > qMaxLat) {
+                    int seg = items[k];
+                    int b = 4 * seg;
+                    if (segmentBox[b + 1] < qMinLon || segmentBox[b] > qMaxLon || segmentBox[b + 3] < qMinLat
+                            || segmentBox[b + 2] > qMaxLat) {
+                        continue;
+                    }
+                    RoadEdge e = edges.get(seg);
+                    RoadNode p = e.first();
+                    RoadNode q = e.second();
+                    double lon0 = Math.min(p.lonDeg(), q.lonDeg());
+                    double lon1 = Math.max(p.lonDeg(), q.lonDeg());
+                    double lat0 = Math.min(p.latDeg(), q.latDeg());
+                    double lat1 = Math.max(p.latDeg(), q.latDeg());
+                    if (lon1 < qMinLon || lon0 > qMaxLon || lat1 < qMinLat || lat0 > qMaxLat) {
                         continue;
                     }
                     // visit in the first cell of the overlap only
-                    if (cx == Math.max(qx0, firstCol[k]) && cy == Math.max(qy0, firstRow[k])) {
-                        visitor.accept(edges.get(items[k]));
+                    if (cx == Math.max(qx0, col(lon0)) && cy == Math.max(qy0, row(lat0))) {
+                        visitor.accept(e);
                     }
                 }
             }
