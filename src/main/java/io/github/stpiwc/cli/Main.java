@@ -11,7 +11,8 @@ import picocli.CommandLine.Command;
 /** The {@code stp-iwc} command line: a thin layer over the library, one subcommand per job. */
 @Command(name = "stp-iwc", mixinStandardHelpOptions = true, version = "stp-iwc 0.1.0",
         description = "Real-time map matching of GPS trips onto OpenStreetMap roads with STP-IWC.",
-        subcommands = {MatchCommand.class, EvaluateCommand.class, BenchCommand.class, CommandLine.HelpCommand.class},
+        subcommands = {MatchCommand.class, EvaluateCommand.class, BenchCommand.class, NetworkCommand.class,
+                CommandLine.HelpCommand.class},
         footer = {"", "Exit codes: 0 done, 1 internal error, 2 bad command line, 3 bad input file, "
                 + "4 output not writable, 5 trip too short to match, 6 no point matched (outputs written)."})
 public final class Main implements Runnable {
@@ -21,7 +22,7 @@ public final class Main implements Runnable {
 
     @Override
     public void run() {
-        throw new CommandLine.ParameterException(spec.commandLine(), "choose a command: match, evaluate, bench");
+        throw new CommandLine.ParameterException(spec.commandLine(), "choose a command: match, evaluate, bench, network");
     }
 
     @CommandLine.Option(names = "--debug", scope = CommandLine.ScopeType.INHERIT,
