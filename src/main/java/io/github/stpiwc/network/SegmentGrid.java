@@ -11,7 +11,7 @@ import java.util.function.Consumer;
  * rounded outwards, so that a query passes over most entries without touching a segment object
  * (about 26 bytes a segment in all). The box in floats only lets through a little more than the
  * exact box; the exact box, from the segment's nodes, then decides as it did with boxes in
- * doubles. Built in linear time from primitive arrays. A query visits each segment once, in the
+ * doubles. Built in linear time, reading the segments' nodes. A query visits each segment once, in the
  * first cell where its box and the query box overlap, so it needs no per-query state and is safe
  * to share between threads.
  */
@@ -39,50 +39,36 @@ final class SegmentGrid {
 
     /** The grid of the segments of a network, read from its lists. */
     static SegmentGrid of(List<RoadNode> nodes, List<RoadEdge> edges) {
-        double[] lat = new double[nodes.size()];
-        double[] lon = new double[nodes.size()];
-        for (RoadNode n : nodes) {
-            lat[n.index()] = n.latDeg();
-            lon[n.index()] = n.lonDeg();
-        }
-        int[] first = new int[edges.size()];
-        int[] second = new int[edges.size()];
-        for (RoadEdge e : edges) {
-            first[e.index()] = e.first().index();
-            second[e.index()] = e.second().index();
-        }
-        return new SegmentGrid(edges.size(), first, second, lat, lon);
+        return new SegmentGrid(edges);
     }
 
     /**
-     * @param segments how many segments: the first entries of {@code first} and {@code second}
-     * @param first    the vertex each segment starts at (arrays may be longer than needed)
-     * @param second   the vertex each segment ends at
-     * @param lat      latitude of each vertex [deg]
-     * @param lon      longitude of each vertex [deg]
+     * The grid of segments, read from their nodes: no copy of the coordinates is made, so that a
+     * region's grid is built in little more heap than it keeps.
+     *
+     * @param edges the segments, at their indices
      */
-    SegmentGrid(int segments, int[] first, int[] second, double[] lat, double[] lon) {
-        double[] segBox = new double[4 * segments];
+    SegmentGrid(List<RoadEdge> edges) {
+        int segments = edges.size();
         this.segmentBox = new float[4 * segments];
         double x0 = Double.POSITIVE_INFINITY;
         double y0 = Double.POSITIVE_INFINITY;
         double x1 = Double.NEGATIVE_INFINITY;
         double y1 = Double.NEGATIVE_INFINITY;
         for (int s = 0; s < segments; s++) {
-            int a = first[s];
-            int b = second[s];
-            segBox[4 * s] = Math.min(lon[a], lon[b]);
-            segBox[4 * s + 1] = Math.max(lon[a], lon[b]);
-            segBox[4 * s + 2] = Math.min(lat[a], lat[b]);
-            segBox[4 * s + 3] = Math.max(lat[a], lat[b]);
-            segmentBox[4 * s] = floatBelow(segBox[4 * s]);
-            segmentBox[4 * s + 1] = floatAbove(segBox[4 * s + 1]);
-            segmentBox[4 * s + 2] = floatBelow(segBox[4 * s + 2]);
-            segmentBox[4 * s + 3] = floatAbove(segBox[4 * s + 3]);
-            x0 = Math.min(x0, segBox[4 * s]);
-            x1 = Math.max(x1, segBox[4 * s + 1]);
-            y0 = Math.min(y0, segBox[4 * s + 2]);
-            y1 = Math.max(y1, segBox[4 * s + 3]);
+            RoadEdge e = edges.get(s);
+            double lon0 = minLon(e);
+            double lon1 = maxLon(e);
+            double lat0 = minLat(e);
+            double lat1 = maxLat(e);
+            segmentBox[4 * s] = floatBelow(lon0);
+            segmentBox[4 * s + 1] = floatAbove(lon1);
+            segmentBox[4 * s + 2] = floatBelow(lat0);
+            segmentBox[4 * s + 3] = floatAbove(lat1);
+            x0 = Math.min(x0, lon0);
+            x1 = Math.max(x1, lon1);
+            y0 = Math.min(y0, lat0);
+            y1 = Math.max(y1, lat1);
         }
         this.extent = segments == 0 ? new Envelope() : new Envelope(x0, x1, y0, y1);
         if (segments == 0) {
@@ -106,10 +92,11 @@ final class SegmentGrid {
         int cells = cols * rows;
         int[] count = new int[cells + 1];
         for (int s = 0; s < segments; s++) {
-            int cx0 = col(segBox[4 * s]);
-            int cx1 = col(segBox[4 * s + 1]);
-            int cy1 = row(segBox[4 * s + 3]);
-            for (int cy = row(segBox[4 * s + 2]); cy <= cy1; cy++) {
+            RoadEdge e = edges.get(s);
+            int cx0 = col(minLon(e));
+            int cx1 = col(maxLon(e));
+            int cy1 = row(maxLat(e));
+            for (int cy = row(minLat(e)); cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
                     count[cy * cols + cx + 1]++;
                 }
@@ -122,15 +109,32 @@ final class SegmentGrid {
         this.items = new int[count[cells]];
         int[] fill = count;
         for (int s = 0; s < segments; s++) {
-            int cx0 = col(segBox[4 * s]);
-            int cx1 = col(segBox[4 * s + 1]);
-            int cy1 = row(segBox[4 * s + 3]);
-            for (int cy = row(segBox[4 * s + 2]); cy <= cy1; cy++) {
+            RoadEdge e = edges.get(s);
+            int cx0 = col(minLon(e));
+            int cx1 = col(maxLon(e));
+            int cy1 = row(maxLat(e));
+            for (int cy = row(minLat(e)); cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
                     items[fill[cy * cols + cx]++] = s;
                 }
             }
         }
+    }
+
+    private static double minLon(RoadEdge e) {
+        return Math.min(e.first().lonDeg(), e.second().lonDeg());
+    }
+
+    private static double maxLon(RoadEdge e) {
+        return Math.max(e.first().lonDeg(), e.second().lonDeg());
+    }
+
+    private static double minLat(RoadEdge e) {
+        return Math.min(e.first().latDeg(), e.second().latDeg());
+    }
+
+    private static double maxLat(RoadEdge e) {
+        return Math.max(e.first().latDeg(), e.second().latDeg());
     }
 
     /** The greatest float not above a value. */
@@ -183,12 +187,10 @@ final class SegmentGrid {
                         continue;
                     }
                     RoadEdge e = edges.get(seg);
-                    RoadNode p = e.first();
-                    RoadNode q = e.second();
-                    double lon0 = Math.min(p.lonDeg(), q.lonDeg());
-                    double lon1 = Math.max(p.lonDeg(), q.lonDeg());
-                    double lat0 = Math.min(p.latDeg(), q.latDeg());
-                    double lat1 = Math.max(p.latDeg(), q.latDeg());
+                    double lon0 = minLon(e);
+                    double lon1 = maxLon(e);
+                    double lat0 = minLat(e);
+                    double lat1 = maxLat(e);
                     if (lon1 < qMinLon || lon0 > qMaxLon || lat1 < qMinLat || lat0 > qMaxLat) {
                         continue;
                     }
