@@ -92,11 +92,10 @@ final class SegmentGrid {
         int cells = cols * rows;
         int[] count = new int[cells + 1];
         for (int s = 0; s < segments; s++) {
-            RoadEdge e = edges.get(s);
-            int cx0 = col(minLon(e));
-            int cx1 = col(maxLon(e));
-            int cy1 = row(maxLat(e));
-            for (int cy = row(minLat(e)); cy <= cy1; cy++) {
+            int cx0 = col(segmentBox[4 * s]);
+            int cx1 = col(segmentBox[4 * s + 1]);
+            int cy1 = row(segmentBox[4 * s + 3]);
+            for (int cy = row(segmentBox[4 * s + 2]); cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
                     count[cy * cols + cx + 1]++;
                 }
@@ -107,13 +106,14 @@ final class SegmentGrid {
         }
         this.cellStart = count.clone();
         this.items = new int[count[cells]];
+        // a segment is entered in the cells of its box in floats, which hold the cells of its exact
+        // box: a query visits it in the same cell and order as it would with exact boxes
         int[] fill = count;
         for (int s = 0; s < segments; s++) {
-            RoadEdge e = edges.get(s);
-            int cx0 = col(minLon(e));
-            int cx1 = col(maxLon(e));
-            int cy1 = row(maxLat(e));
-            for (int cy = row(minLat(e)); cy <= cy1; cy++) {
+            int cx0 = col(segmentBox[4 * s]);
+            int cx1 = col(segmentBox[4 * s + 1]);
+            int cy1 = row(segmentBox[4 * s + 3]);
+            for (int cy = row(segmentBox[4 * s + 2]); cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
                     items[fill[cy * cols + cx]++] = s;
                 }
@@ -137,16 +137,17 @@ final class SegmentGrid {
         return Math.max(e.first().latDeg(), e.second().latDeg());
     }
 
-    /** The greatest float not above a value. */
+    /** The greatest float not above a value (of a finite float's magnitude). */
     private static float floatBelow(double v) {
         float f = (float) v;
-        return f > v ? Math.nextDown(f) : f;
+        // one float step down: the bits of a float of either sign move by one
+        return f > v ? (f > 0 ? Float.intBitsToFloat(Float.floatToRawIntBits(f) - 1)
+                : f < 0 ? Float.intBitsToFloat(Float.floatToRawIntBits(f) + 1) : -Float.MIN_VALUE) : f;
     }
 
-    /** The least float not below a value. */
+    /** The least float not below a value (of a finite float's magnitude). */
     private static float floatAbove(double v) {
-        float f = (float) v;
-        return f < v ? Math.nextUp(f) : f;
+        return -floatBelow(-v);
     }
 
     /** The bounding box of every segment, x longitude and y latitude [deg]; empty when there is none. */
