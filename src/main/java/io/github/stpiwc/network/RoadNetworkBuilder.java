@@ -23,8 +23,8 @@ public final class RoadNetworkBuilder {
     private NodeCoordinates coordinates = new NodeCoordinates();
     private final Map<WayTags, WayTags> tags = new HashMap<>();
     private int[] slots = new int[64];
-    private final ArrayList<RoadNode> nodes = new ArrayList<>();
-    private final ArrayList<RoadEdge> edges = new ArrayList<>();
+    private final Chunks<RoadNode> nodes = new Chunks<>();
+    private final Chunks<RoadEdge> edges = new Chunks<>();
 
     private final List<DeferredWay> deferred = new ArrayList<>();
     private WayOrigin firstWithoutSegment;
@@ -179,9 +179,8 @@ public final class RoadNetworkBuilder {
         // the ids are no longer needed: let the grid be built in the heap they held
         coordinates = null;
         tags.clear();
-        nodes.trimToSize();
-        edges.trimToSize();
-        SegmentGrid grid = SegmentGrid.of(nodes, edges);
-        return new RoadNetwork(nodes, edges, profile, grid);
+        List<RoadNode> vertices = nodes.drain(new RoadNode[0]);
+        List<RoadEdge> segments = edges.drain(new RoadEdge[0]);
+        return new RoadNetwork(vertices, segments, profile, new SegmentGrid(segments));
     }
 }
