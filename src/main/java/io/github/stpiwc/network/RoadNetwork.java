@@ -4,6 +4,7 @@ import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.geo.Planar;
 import java.util.Collections;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
 import org.jgrapht.graph.Multigraph;
 import org.locationtech.jts.geom.Envelope;
@@ -17,6 +18,9 @@ import org.locationtech.jts.index.strtree.STRtree;
  * ({@link #graph()}); matching never asks for it, so a region's map holds no graph.
  */
 public final class RoadNetwork {
+
+    /** Graphs built by {@link #graph()} in this JVM: a probe for the tests that only {@code network} builds one. */
+    static final AtomicInteger GRAPHS_BUILT = new AtomicInteger();
 
     private volatile Multigraph<RoadNode, RoadEdge> graph;
     private final List<RoadNode> nodes;
@@ -91,6 +95,7 @@ public final class RoadNetwork {
                         g.addEdge(e.first(), e.second(), e);
                     }
                     graph = g;
+                    GRAPHS_BUILT.incrementAndGet();
                 }
             }
         }

@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchOptions;
+import io.github.stpiwc.cli.Main;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.osm.RoadProfile;
@@ -14,6 +15,8 @@ import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripOptions;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.PrintWriter;
+import java.io.StringWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -26,6 +29,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import org.jgrapht.graph.Multigraph;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 /** The JGraphT graph is built only when asked for, and is then the graph the network was once built with. */
 class GraphOnDemandTest {
@@ -61,7 +65,12 @@ class GraphOnDemandTest {
     void theGraphBuiltOnDemandEqualsTheOneTheLoaderUsedToBuild() throws IOException {
         RoadNetwork n = MapMatching.loadNetwork(MAP, RoadProfile.CAR).network();
         Multigraph<RoadNode, RoadEdge> g = n.graph();
-        assertEquals(recordedGraph(), describe(g));
+        List<String> recorded = recordedGraph();
+        List<String> now = describe(g);
+        for (int i = 0; i < Math.min(recorded.size(), now.size()); i++) {
+            assertEquals(recorded.get(i), now.get(i), "line " + (i + 1) + " of 00000006_graph.txt");
+        }
+        assertEquals(recorded.size(), now.size());
         // its vertices and edges are the network's own objects, ends included
         for (RoadEdge e : n.edges()) {
             assertSame(e.first(), g.getEdgeSource(e));
@@ -104,5 +113,27 @@ class GraphOnDemandTest {
         } finally {
             pool.shutdown();
         }
+    }
+
+    private static int run(String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = Main.run(args, new PrintWriter(out), new PrintWriter(err));
+        assertEquals(0, code, String.join(" ", args) + ": " + err);
+        return code;
+    }
+
+    @Test
+    void matchEvaluateAndBenchBuildNoGraphAndNetworkBuildsOne(@TempDir Path tmp) {
+        int before = RoadNetwork.GRAPHS_BUILT.get();
+        run("match", "--osm", MAP.toString(), "--trip", TRIP.toString(), "--variant", "all,nearest", "--out",
+                tmp.resolve("match").toString());
+        run("evaluate", "--osm", MAP.toString(), "--trip", TRIP.toString(), "--truth",
+                "data/kubicka/00000006/ground_truth_route.csv");
+        run("bench", "--osm", MAP.toString(), "--trip", TRIP.toString(), "--load-runs", "1", "--warmup", "0",
+                "--passes", "1", "--full-scan-points", "3", "--variant", "all,nearest");
+        assertEquals(before, RoadNetwork.GRAPHS_BUILT.get(), "a command other than network built the graph");
+        run("network", "--osm", MAP.toString());
+        assertEquals(before + 1, RoadNetwork.GRAPHS_BUILT.get());
     }
 }
