@@ -1,6 +1,8 @@
 package io.github.stpiwc.network;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import org.junit.jupiter.api.Test;
 
@@ -42,5 +44,22 @@ class RoadNetworkBuilderTest {
         assertEquals(9.1, n.edges().get(2).second().lonDeg(), 0);
         assertEquals(8, n.edges().get(3).second().osmId());
         assertEquals(9.2, n.edges().get(3).second().lonDeg(), 0);
+    }
+
+    @Test
+    void segmentsOfWaysWithTheSameTagsShareThemAndABuilderBuildsOnce() {
+        RoadNetworkBuilder b = new RoadNetworkBuilder()
+                .node(1, 45.0, 9.0).node(2, 45.0, 9.1).node(3, 45.0, 9.2)
+                .way(7, "residential", "Via Roma", Oneway.FORWARD, 1, 2)
+                .way(8, "residential", "Via Roma", Oneway.FORWARD, 2, 3);
+        RoadNetwork n = b.build("car");
+        RoadEdge a = n.edges().get(0);
+        RoadEdge c = n.edges().get(1);
+        assertEquals(7, a.wayId());
+        assertEquals(8, c.wayId());
+        assertEquals("Via Roma", c.name());
+        assertEquals(Oneway.FORWARD, c.oneway());
+        assertSame(a.highway(), c.highway());
+        assertThrows(IllegalStateException.class, () -> b.build("car"));
     }
 }
