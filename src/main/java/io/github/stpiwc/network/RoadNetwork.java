@@ -4,20 +4,25 @@ import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.geo.Planar;
 import java.util.Collections;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
 import org.jgrapht.graph.Multigraph;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.index.strtree.STRtree;
 
 /**
- * The road network of spec section 2: a JGraphT {@link Multigraph} of road segments, with its
- * nodes and segments also held in dense lists, and the segments in a spatial index (a uniform grid
- * over their bounding boxes in degrees, or on request a JTS {@link STRtree}) so that the candidates
- * of a window are found without scanning the whole graph.
+ * The road network of spec section 2: its nodes and segments in dense lists, and the segments in a
+ * spatial index (a uniform grid over their bounding boxes in degrees, or on request a JTS
+ * {@link STRtree}) so that the candidates of a window are found without scanning the whole graph.
+ * The JGraphT {@link Multigraph} of the thesis is built from the lists when first asked for
+ * ({@link #graph()}); matching never asks for it, so a region's map holds no graph.
  */
 public final class RoadNetwork {
 
-    private final Multigraph<RoadNode, RoadEdge> graph;
+    /** Graphs built by {@link #graph()} in this JVM: a probe for the tests that only {@code network} builds one. */
+    static final AtomicInteger GRAPHS_BUILT = new AtomicInteger();
+
+    private volatile Multigraph<RoadNode, RoadEdge> graph;
     private final List<RoadNode> nodes;
     private final List<RoadEdge> edges;
     private final String profile;
@@ -36,9 +41,13 @@ public final class RoadNetwork {
         this(graph, nodes, edges, profile, SegmentGrid.of(nodes, edges));
     }
 
-    /** The same, with the grid of the segments already built. */
-    RoadNetwork(Multigraph<RoadNode, RoadEdge> graph, List<RoadNode> nodes, List<RoadEdge> edges, String profile,
-                SegmentGrid grid) {
+    /** The same, with the grid of the segments already built and the graph built on first use. */
+    RoadNetwork(List<RoadNode> nodes, List<RoadEdge> edges, String profile, SegmentGrid grid) {
+        this(null, nodes, edges, profile, grid);
+    }
+
+    private RoadNetwork(Multigraph<RoadNode, RoadEdge> graph, List<RoadNode> nodes, List<RoadEdge> edges,
+                        String profile, SegmentGrid grid) {
         this.graph = graph;
         this.nodes = Collections.unmodifiableList(nodes);
         this.edges = Collections.unmodifiableList(edges);
@@ -78,9 +87,35 @@ public final class RoadNetwork {
         this.turns = resolved;
     }
 
-    /** The JGraphT graph: undirected, parallel segments allowed, no self-loops. */
+    /**
+     * The JGraphT graph: undirected, parallel segments allowed, no self-loops; its vertices are
+     * {@link #nodes()} and its edges {@link #edges()}, each in index order. Built on the first call
+     * (once, whichever thread asks), then kept: on a region's map it costs over 200 bytes a segment.
+     */
     public Multigraph<RoadNode, RoadEdge> graph() {
-        return graph;
+        Multigraph<RoadNode, RoadEdge> g = graph;
+        if (g == null) {
+            synchronized (this) {
+                g = graph;
+                if (g == null) {
+                    g = new Multigraph<>(null, null, false);
+                    for (RoadNode n : nodes) {
+                        g.addVertex(n);
+                    }
+                    for (RoadEdge e : edges) {
+                        g.addEdge(e.first(), e.second(), e);
+                    }
+                    graph = g;
+                    GRAPHS_BUILT.incrementAndGet();
+                }
+            }
+        }
+        return g;
+    }
+
+    /** Whether {@link #graph()} has been built: a probe for the tests that matching never builds it. */
+    boolean graphBuilt() {
+        return graph != null;
     }
 
     /** Every vertex, indexed by {@link RoadNode#index()}. */

@@ -7,11 +7,13 @@ import org.locationtech.jts.geom.Envelope;
 
 /**
  * A uniform grid over the segments' bounding boxes, in degrees, in compressed row storage: the
- * cell starts, and per cell the indices of its segments next to their boxes and the cell where
- * each box begins, so that a query reads each cell's entries from contiguous memory without
- * touching a segment object. Built in linear time from primitive arrays. A query visits each
- * segment once, in the first cell where its box and the query box overlap, so it needs no
- * per-query state and is safe to share between threads.
+ * cell starts and per cell the indices of its segments, next to each segment's box in floats
+ * rounded outwards, so that a query passes over most entries without touching a segment object
+ * (about 26 bytes a segment in all). The box in floats only lets through a little more than the
+ * exact box; the exact box, from the segment's nodes, then decides as it did with boxes in
+ * doubles. Built in linear time, reading the segments' nodes. A query visits each segment once, in the
+ * first cell where its box and the query box overlap, so it needs no per-query state and is safe
+ * to share between threads.
  */
 final class SegmentGrid {
 
@@ -30,54 +32,43 @@ final class SegmentGrid {
     private final int cols;
     private final int rows;
     private final int[] cellStart;
-    /** Entry k of a cell: segment {@code items[k]}, its box {@code box[4k..4k+3]} (min lon, max lon, min lat, max lat). */
+    /** The segment of each entry, cell after cell. */
     private final int[] items;
-    private final double[] box;
-    /** The column and row of the cell where entry k's box begins. */
-    private final int[] firstCol;
-    private final int[] firstRow;
+    /** Segment s's box {@code segmentBox[4s..4s+3]} (min lon, max lon, min lat, max lat), rounded outwards. */
+    private final float[] segmentBox;
 
     /** The grid of the segments of a network, read from its lists. */
     static SegmentGrid of(List<RoadNode> nodes, List<RoadEdge> edges) {
-        double[] lat = new double[nodes.size()];
-        double[] lon = new double[nodes.size()];
-        for (RoadNode n : nodes) {
-            lat[n.index()] = n.latDeg();
-            lon[n.index()] = n.lonDeg();
-        }
-        int[] first = new int[edges.size()];
-        int[] second = new int[edges.size()];
-        for (RoadEdge e : edges) {
-            first[e.index()] = e.first().index();
-            second[e.index()] = e.second().index();
-        }
-        return new SegmentGrid(edges.size(), first, second, lat, lon);
+        return new SegmentGrid(edges);
     }
 
     /**
-     * @param segments how many segments: the first entries of {@code first} and {@code second}
-     * @param first    the vertex each segment starts at (arrays may be longer than needed)
-     * @param second   the vertex each segment ends at
-     * @param lat      latitude of each vertex [deg]
-     * @param lon      longitude of each vertex [deg]
+     * The grid of segments, read from their nodes: no copy of the coordinates is made, so that a
+     * region's grid is built in little more heap than it keeps.
+     *
+     * @param edges the segments, at their indices
      */
-    SegmentGrid(int segments, int[] first, int[] second, double[] lat, double[] lon) {
-        double[] segBox = new double[4 * segments];
+    SegmentGrid(List<RoadEdge> edges) {
+        int segments = edges.size();
+        this.segmentBox = new float[4 * segments];
         double x0 = Double.POSITIVE_INFINITY;
         double y0 = Double.POSITIVE_INFINITY;
         double x1 = Double.NEGATIVE_INFINITY;
         double y1 = Double.NEGATIVE_INFINITY;
         for (int s = 0; s < segments; s++) {
-            int a = first[s];
-            int b = second[s];
-            segBox[4 * s] = Math.min(lon[a], lon[b]);
-            segBox[4 * s + 1] = Math.max(lon[a], lon[b]);
-            segBox[4 * s + 2] = Math.min(lat[a], lat[b]);
-            segBox[4 * s + 3] = Math.max(lat[a], lat[b]);
-            x0 = Math.min(x0, segBox[4 * s]);
-            x1 = Math.max(x1, segBox[4 * s + 1]);
-            y0 = Math.min(y0, segBox[4 * s + 2]);
-            y1 = Math.max(y1, segBox[4 * s + 3]);
+            RoadEdge e = edges.get(s);
+            double lon0 = minLon(e);
+            double lon1 = maxLon(e);
+            double lat0 = minLat(e);
+            double lat1 = maxLat(e);
+            segmentBox[4 * s] = floatBelow(lon0);
+            segmentBox[4 * s + 1] = floatAbove(lon1);
+            segmentBox[4 * s + 2] = floatBelow(lat0);
+            segmentBox[4 * s + 3] = floatAbove(lat1);
+            x0 = Math.min(x0, lon0);
+            x1 = Math.max(x1, lon1);
+            y0 = Math.min(y0, lat0);
+            y1 = Math.max(y1, lat1);
         }
         this.extent = segments == 0 ? new Envelope() : new Envelope(x0, x1, y0, y1);
         if (segments == 0) {
@@ -101,10 +92,10 @@ final class SegmentGrid {
         int cells = cols * rows;
         int[] count = new int[cells + 1];
         for (int s = 0; s < segments; s++) {
-            int cx0 = col(segBox[4 * s]);
-            int cx1 = col(segBox[4 * s + 1]);
-            int cy1 = row(segBox[4 * s + 3]);
-            for (int cy = row(segBox[4 * s + 2]); cy <= cy1; cy++) {
+            int cx0 = col(segmentBox[4 * s]);
+            int cx1 = col(segmentBox[4 * s + 1]);
+            int cy1 = row(segmentBox[4 * s + 3]);
+            for (int cy = row(segmentBox[4 * s + 2]); cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
                     count[cy * cols + cx + 1]++;
                 }
@@ -114,27 +105,49 @@ final class SegmentGrid {
             count[i + 1] += count[i];
         }
         this.cellStart = count.clone();
-        int entries = count[cells];
-        this.items = new int[entries];
-        this.box = new double[4 * entries];
-        this.firstCol = new int[entries];
-        this.firstRow = new int[entries];
+        this.items = new int[count[cells]];
+        // a segment is entered in the cells of its box in floats, which hold the cells of its exact
+        // box: a query visits it in the same cell and order as it would with exact boxes
         int[] fill = count;
         for (int s = 0; s < segments; s++) {
-            int cx0 = col(segBox[4 * s]);
-            int cx1 = col(segBox[4 * s + 1]);
-            int cy0 = row(segBox[4 * s + 2]);
-            int cy1 = row(segBox[4 * s + 3]);
-            for (int cy = cy0; cy <= cy1; cy++) {
+            int cx0 = col(segmentBox[4 * s]);
+            int cx1 = col(segmentBox[4 * s + 1]);
+            int cy1 = row(segmentBox[4 * s + 3]);
+            for (int cy = row(segmentBox[4 * s + 2]); cy <= cy1; cy++) {
                 for (int cx = cx0; cx <= cx1; cx++) {
-                    int k = fill[cy * cols + cx]++;
-                    items[k] = s;
-                    System.arraycopy(segBox, 4 * s, box, 4 * k, 4);
-                    firstCol[k] = cx0;
-                    firstRow[k] = cy0;
+                    items[fill[cy * cols + cx]++] = s;
                 }
             }
         }
+    }
+
+    private static double minLon(RoadEdge e) {
+        return Math.min(e.first().lonDeg(), e.second().lonDeg());
+    }
+
+    private static double maxLon(RoadEdge e) {
+        return Math.max(e.first().lonDeg(), e.second().lonDeg());
+    }
+
+    private static double minLat(RoadEdge e) {
+        return Math.min(e.first().latDeg(), e.second().latDeg());
+    }
+
+    private static double maxLat(RoadEdge e) {
+        return Math.max(e.first().latDeg(), e.second().latDeg());
+    }
+
+    /** The greatest float not above a value (of a finite float's magnitude). */
+    private static float floatBelow(double v) {
+        float f = (float) v;
+        // one float step down: the bits of a float of either sign move by one
+        return f > v ? (f > 0 ? Float.intBitsToFloat(Float.floatToRawIntBits(f) - 1)
+                : f < 0 ? Float.intBitsToFloat(Float.floatToRawIntBits(f) + 1) : -Float.MIN_VALUE) : f;
+    }
+
+    /** The least float not below a value (of a finite float's magnitude). */
+    private static float floatAbove(double v) {
+        return -floatBelow(-v);
     }
 
     /** The bounding box of every segment, x longitude and y latitude [deg]; empty when there is none. */
@@ -168,13 +181,23 @@ final class SegmentGrid {
             for (int cx = qx0; cx <= qx1; cx++) {
                 int cell = cy * cols + cx;
                 for (int k = cellStart[cell]; k < cellStart[cell + 1]; k++) {
-                    int b = 4 * k;
-                    if (box[b + 1] < qMinLon || box[b] > qMaxLon || box[b + 3] < qMinLat || box[b + 2] > qMaxLat) {
+                    int seg = items[k];
+                    int b = 4 * seg;
+                    if (segmentBox[b + 1] < qMinLon || segmentBox[b] > qMaxLon || segmentBox[b + 3] < qMinLat
+                            || segmentBox[b + 2] > qMaxLat) {
+                        continue;
+                    }
+                    RoadEdge e = edges.get(seg);
+                    double lon0 = minLon(e);
+                    double lon1 = maxLon(e);
+                    double lat0 = minLat(e);
+                    double lat1 = maxLat(e);
+                    if (lon1 < qMinLon || lon0 > qMaxLon || lat1 < qMinLat || lat0 > qMaxLat) {
                         continue;
                     }
                     // visit in the first cell of the overlap only
-                    if (cx == Math.max(qx0, firstCol[k]) && cy == Math.max(qy0, firstRow[k])) {
-                        visitor.accept(edges.get(items[k]));
+                    if (cx == Math.max(qx0, col(lon0)) && cy == Math.max(qy0, row(lat0))) {
+                        visitor.accept(e);
                     }
                 }
             }
