@@ -2,6 +2,7 @@ package io.github.stpiwc.cli;
 
 import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.network.NetworkSummary;
+import io.github.stpiwc.network.TurnRestrictions;
 import io.github.stpiwc.osm.LoadedNetwork;
 import io.github.stpiwc.osm.OsmLoadReport;
 import io.github.stpiwc.osm.RoadProfile;
@@ -51,6 +52,10 @@ final class NetworkCommand implements Callable<Integer> {
         }
         out.printf(Locale.ROOT, "oneway segments: %d (%s)%n", s.onewaySegments(), percent(s.onewaySegments(),
                 s.segments()));
+        TurnRestrictions t = loaded.network().turnRestrictions();
+        out.printf(Locale.ROOT, "turn restrictions for cars: %d applied (%d turns forbidden), %d whose roads are not in "
+                + "the map, %d via a way or incomplete (not applied)%n", t.applied(), t.forbiddenTurns(), t.unresolved(),
+                t.notApplied());
         out.printf(Locale.ROOT, "connected components: %d; the largest %d segments (%s), %d nodes; "
                         + "%d islands of fewer than %d segments (%d segments)%n", s.components(), s.largestSegments(),
                 percent(s.largestSegments(), s.segments()), s.largestNodes(), s.islands(),

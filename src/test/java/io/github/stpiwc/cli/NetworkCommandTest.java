@@ -28,4 +28,12 @@ class NetworkCommandTest {
         CliRun run = CliRun.of("network", "--osm", "no/such/map.osm");
         assertEquals(ExitCodes.BAD_INPUT, run.exitCode(), run.out());
     }
+
+    @Test
+    void theTurnRestrictionsOfTheMapAreCounted() {
+        CliRun run = CliRun.of("network", "--osm", "src/test/resources/io/github/stpiwc/tp/turns/only_straight_on.osm");
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertTrue(run.out().contains("turn restrictions for cars: 1 applied (2 turns forbidden), 0 whose roads are "
+                + "not in the map, 0 via a way or incomplete"), run.out());
+    }
 }
