@@ -30,6 +30,10 @@
     <!-- Jazzer's sanitizer hooks cost seconds to install: off for the seed-only runs of mvn test,
          on for fuzzing with -Djazzer.hooks=true (README.md, Fuzzing) -->
     <jazzer.hooks>false</jazzer.hooks>
+    <!-- the fleet job (io.github.stpiwc.fleet): Flink and the Kafka connector built for it -->
+    <flink.version>2.2.1</flink.version>
+    <flink-kafka.version>5.0.0-2.2</flink-kafka.version>
+    <kafka.version>4.2.0</kafka.version>
   </properties>
 
   <dependencyManagement>
@@ -80,6 +84,45 @@
       <groupId>me.tongfei</groupId>
       <artifactId>progressbar</artifactId>
       <version>${progressbar.version}</version>
+    </dependency>
+    <!-- the fleet job: in target/stp-iwc-fleet.jar only, never in the CLI jar (shade executions below) -->
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-streaming-java</artifactId>
+      <version>${flink.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-clients</artifactId>
+      <version>${flink.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-connector-files</artifactId>
+      <version>${flink.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-connector-datagen</artifactId>
+      <version>${flink.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-connector-kafka</artifactId>
+      <version>${flink-kafka.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-test-utils</artifactId>
+      <version>${flink.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- a real Kafka broker in the test JVM (KRaft), for the kafka profile's tests -->
+      <groupId>org.apache.kafka</groupId>
+      <artifactId>kafka-test-common-runtime</artifactId>
+      <version>${kafka.version}</version>
+      <scope>test</scope>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -146,16 +189,72 @@
         <artifactId>maven-shade-plugin</artifactId>
         <version>3.6.0</version>
         <executions>
+          <!-- the CLI: the library and its own dependencies only, no Flink, no Kafka -->
           <execution>
+            <id>cli</id>
             <phase>package</phase>
             <goals><goal>shade</goal></goals>
             <configuration>
-              <finalName>stp-iwc</finalName>
+              <outputFile>${project.build.directory}/stp-iwc.jar</outputFile>
               <createDependencyReducedPom>false</createDependencyReducedPom>
+              <artifactSet>
+                <includes>
+                  <include>io.github.stpiwc:stp-iwc</include>
+                  <include>org.jgrapht:*</include>
+                  <include>org.jheaps:*</include>
+                  <include>org.apfloat:*</include>
+                  <include>info.picocli:*</include>
+                  <include>org.locationtech.jts:*</include>
+                  <include>org.apache.commons:commons-csv</include>
+                  <include>commons-io:commons-io</include>
+                  <include>commons-codec:commons-codec</include>
+                  <include>com.fasterxml.jackson.core:*</include>
+                  <include>ch.randelshofer:*</include>
+                  <include>me.tongfei:*</include>
+                  <include>org.jline:*</include>
+                </includes>
+              </artifactSet>
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>io.github.stpiwc.cli.Main</mainClass>
                   <!-- libraries such as the double parser ship faster classes for Java 17 -->
+                  <manifestEntries>
+                    <Multi-Release>true</Multi-Release>
+                  </manifestEntries>
+                </transformer>
+              </transformers>
+              <filters>
+                <filter>
+                  <artifact>io.github.stpiwc:stp-iwc</artifact>
+                  <excludes>
+                    <exclude>io/github/stpiwc/fleet/**</exclude>
+                  </excludes>
+                </filter>
+                <filter>
+                  <artifact>*:*</artifact>
+                  <excludes>
+                    <exclude>META-INF/*.SF</exclude>
+                    <exclude>META-INF/*.DSA</exclude>
+                    <exclude>META-INF/*.RSA</exclude>
+                    <exclude>META-INF/MANIFEST.MF</exclude>
+                    <exclude>module-info.class</exclude>
+                  </excludes>
+                </filter>
+              </filters>
+            </configuration>
+          </execution>
+          <!-- the fleet job: the library, Flink and the Kafka connector; runs embedded (java -jar) or by flink run -->
+          <execution>
+            <id>fleet</id>
+            <phase>package</phase>
+            <goals><goal>shade</goal></goals>
+            <configuration>
+              <outputFile>${project.build.directory}/stp-iwc-fleet.jar</outputFile>
+              <createDependencyReducedPom>false</createDependencyReducedPom>
+              <transformers>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
+                  <mainClass>io.github.stpiwc.fleet.FleetMain</mainClass>
                   <manifestEntries>
                     <Multi-Release>true</Multi-Release>
                   </manifestEntries>

@@ -60,21 +60,31 @@ public final class MatchesCsv {
                      .setRecordSeparator('\n').get())) {
             for (MatchResult r : results) {
                 for (MatchedPoint p : r.points()) {
-                    boolean m = p.isMatched();
-                    SnappedPosition s = SnappedPosition.of(p);
-                    out.printRecord(p.fix().index(), DateTimeFormatter.ISO_INSTANT.format(p.fix().time()),
-                            GpxWriter.coordinate(p.fix().latDeg()), GpxWriter.coordinate(p.fix().lonDeg()),
-                            p.strategy().code(), p.candidates(),
-                            m ? p.segment().wayId() : "", m ? p.segment().segmentIndex() : "",
-                            m ? p.source().osmId() : "", m ? p.target().osmId() : "",
-                            number(p.score()), number(p.distanceM()), number(p.aRad()), number(p.bRad()),
-                            number(p.distanceWeight()), p.status().name().toLowerCase(Locale.ROOT),
-                            m ? RouteFiles.snapped(s.latDeg()) : "", m ? RouteFiles.snapped(s.lonDeg()) : "",
-                            m ? String.format(Locale.ROOT, "%.3f", s.offsetM()) : "", m ? p.segment().name() : "",
-                            m ? p.segment().highway() : "");
+                    out.printRecord(values(p));
                 }
             }
         }
+    }
+
+    /** The values of one point's row, in {@link Column} order (a stream job writes them too). */
+    public static Object[] values(MatchedPoint p) {
+        boolean m = p.isMatched();
+        SnappedPosition s = SnappedPosition.of(p);
+        return new Object[] {p.fix().index(), DateTimeFormatter.ISO_INSTANT.format(p.fix().time()),
+                GpxWriter.coordinate(p.fix().latDeg()), GpxWriter.coordinate(p.fix().lonDeg()),
+                p.strategy().code(), p.candidates(),
+                m ? p.segment().wayId() : "", m ? p.segment().segmentIndex() : "",
+                m ? p.source().osmId() : "", m ? p.target().osmId() : "",
+                number(p.score()), number(p.distanceM()), number(p.aRad()), number(p.bRad()),
+                number(p.distanceWeight()), p.status().name().toLowerCase(Locale.ROOT),
+                m ? RouteFiles.snapped(s.latDeg()) : "", m ? RouteFiles.snapped(s.lonDeg()) : "",
+                m ? String.format(Locale.ROOT, "%.3f", s.offsetM()) : "", m ? p.segment().name() : "",
+                m ? p.segment().highway() : ""};
+    }
+
+    /** One point's row as a line of CSV, without the line break. */
+    public static String line(MatchedPoint p) {
+        return CSVFormat.DEFAULT.format(values(p));
     }
 
     private static String number(double v) {

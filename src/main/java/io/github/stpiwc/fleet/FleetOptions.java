@@ -1,0 +1,84 @@
+package io.github.stpiwc.fleet;
+
+import io.github.stpiwc.matching.Strategy;
+import io.github.stpiwc.osm.RoadProfile;
+import java.io.Serializable;
+
+/**
+ * How the fleet job runs: where fixes come from and matches go, and the matching and streaming
+ * parameters. Exactly one input (a fixes file, or a Kafka topic); at least one output.
+ *
+ * @param osm             the map, a path every task manager can read (OSM XML, plain or gzip)
+ * @param profile         the roads kept
+ * @param strategy        the strategy of every vehicle
+ * @param tpLag           TP's online lag [fixes]
+ * @param fixes           the fixes file (or folder); {@code null} with Kafka input
+ * @param kafkaBootstrap  Kafka's bootstrap servers; {@code null} without Kafka
+ * @param inTopic         the topic fixes come from; {@code null} with file input
+ * @param kafkaBounded    whether the Kafka source stops at the offsets it found at start (a replay)
+ * @param out             folder of the matches, late fixes and bad lines; {@code null} for Kafka only
+ * @param outTopic        the topic matches go to (transactional); {@code null} for files only
+ * @param parallelism     parallel matching tasks
+ * @param maxOutOfOrderMs how late a fix may arrive behind the latest of the stream [ms]
+ * @param idleMs          event time after a vehicle's last fix at which its trip is finished [ms]
+ * @param checkpointMs    checkpoint interval [ms]: matches are committed at each checkpoint
+ */
+public record FleetOptions(String osm, RoadProfile profile, Strategy strategy, int tpLag, String fixes,
+                           String kafkaBootstrap, String inTopic, boolean kafkaBounded, String out, String outTopic,
+                           int parallelism, long maxOutOfOrderMs, long idleMs, long checkpointMs)
+        implements Serializable {
+
+    public FleetOptions {
+        if (osm == null) {
+            throw new IllegalArgumentException("--osm is required");
+        }
+        if ((fixes == null) == (inTopic == null)) {
+            throw new IllegalArgumentException("give one input: --fixes FILE, or --kafka-bootstrap and --in-topic");
+        }
+        if ((inTopic != null || outTopic != null) && kafkaBootstrap == null) {
+            throw new IllegalArgumentException("--in-topic and --out-topic need --kafka-bootstrap");
+        }
+        if (out == null && outTopic == null) {
+            throw new IllegalArgumentException("give an output: --out DIR and/or --out-topic");
+        }
+        if (parallelism < 1) {
+            throw new IllegalArgumentException("--parallelism must be >= 1: " + parallelism);
+        }
+        if (maxOutOfOrderMs < 0) {
+            throw new IllegalArgumentException("--max-out-of-order must be >= 0 s");
+        }
+        if (idleMs <= 0) {
+            throw new IllegalArgumentException("--idle-timeout must be > 0 s");
+        }
+        if (checkpointMs < 10) {
+            throw new IllegalArgumentException("--checkpoint-interval must be >= 0.01 s");
+        }
+    }
+
+    /** File input and output, TP online at its default lag, 5 s out of order, 120 s idle, checkpoints every second. */
+    public static FleetOptions files(String osm, String fixes, String out, int parallelism) {
+        return new FleetOptions(osm, RoadProfile.CAR, Strategy.TP, io.github.stpiwc.tp.TpParameters.defaults().lag(),
+                fixes, null, null, false, out, null, parallelism, 5_000, 120_000, 1_000);
+    }
+
+    public FleetOptions withOrder(long maxOutOfOrder, long idle) {
+        return new FleetOptions(osm, profile, strategy, tpLag, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
+                outTopic, parallelism, maxOutOfOrder, idle, checkpointMs);
+    }
+
+    public FleetOptions withCheckpointMs(long ms) {
+        return new FleetOptions(osm, profile, strategy, tpLag, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
+                outTopic, parallelism, maxOutOfOrderMs, idleMs, ms);
+    }
+
+    /** The same job reading from and writing to Kafka topics (bounded: stops at the offsets found at start). */
+    public FleetOptions withKafka(String bootstrap, String in, String outTo, boolean bounded) {
+        return new FleetOptions(osm, profile, strategy, tpLag, in == null ? fixes : null, bootstrap, in, bounded, out,
+                outTo, parallelism, maxOutOfOrderMs, idleMs, checkpointMs);
+    }
+
+    public FleetOptions withFixes(String file) {
+        return new FleetOptions(osm, profile, strategy, tpLag, file, kafkaBootstrap, null, kafkaBounded, out,
+                outTopic, parallelism, maxOutOfOrderMs, idleMs, checkpointMs);
+    }
+}

@@ -1,0 +1,187 @@
+package io.github.stpiwc.fleet;
+
+import io.github.stpiwc.api.MapMatching;
+import io.github.stpiwc.api.MatchOptions;
+import io.github.stpiwc.gpx.MatchesCsv;
+import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.Matcher;
+import io.github.stpiwc.matching.MatcherState;
+import io.github.stpiwc.matching.Strategy;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.RoadProfile;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import org.apache.flink.api.common.functions.OpenContext;
+import org.apache.flink.api.common.state.ListState;
+import org.apache.flink.api.common.state.ListStateDescriptor;
+import org.apache.flink.api.common.state.ValueState;
+import org.apache.flink.api.common.state.ValueStateDescriptor;
+import org.apache.flink.api.common.typeinfo.TypeInformation;
+import org.apache.flink.api.common.accumulators.LongCounter;
+import org.apache.flink.streaming.api.functions.KeyedProcessFunction;
+import org.apache.flink.util.Collector;
+import org.apache.flink.util.OutputTag;
+
+/**
+ * Matches the fixes of each vehicle online, one fix at a time, in event-time order. A fix waits in
+ * keyed state until the watermark passes its time (fixes arrive out of order up to the watermark's
+ * bound), then goes to the vehicle's matcher; a fix at or behind the watermark is late and goes to
+ * {@link #LATE}. The matcher's state is a {@link MatcherState} value in keyed state, updated after
+ * every fix, so a checkpoint carries it and a restarted job continues exactly; the live matchers are a
+ * cache of it, rebuilt from the state after a restart. A vehicle silent for the idle timeout (event
+ * time) is finished: its pending matches come out and its state is cleared.
+ */
+public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix, MatchRow> {
+
+    private static final long serialVersionUID = 1L;
+    /** Fixes that came later than the out-of-order bound allows: counted, written, not matched. */
+    public static final OutputTag<FleetFix> LATE = new OutputTag<>("late-fixes", TypeInformation.of(FleetFix.class));
+    /** One record per finished trip. */
+    public static final OutputTag<VehicleFinished> FINISHED =
+            new OutputTag<>("finished-vehicles", TypeInformation.of(VehicleFinished.class));
+
+    private final String osm;
+    private final RoadProfile profile;
+    private final Strategy strategy;
+    private final int tpLag;
+    private final long idleMs;
+
+    private transient RoadNetwork network;
+    private transient MatchOptions options;
+    private transient Map<String, Live> live;
+    private transient ValueState<MatcherState> matcherState;
+    private transient ListState<FleetFix> waiting;
+    private transient ValueState<VehicleProgress> progress;
+    private transient LongCounter lateFixes;
+    private transient LongCounter rows;
+
+    /**
+     * @param osm      the map, a path every task manager can read
+     * @param strategy the strategy of every vehicle
+     * @param tpLag    TP's online lag [fixes]
+     * @param idleMs   the idle timeout [ms of event time]
+     */
+    public VehicleMatcher(String osm, RoadProfile profile, Strategy strategy, int tpLag, long idleMs) {
+        if (idleMs <= 0) {
+            throw new IllegalArgumentException("idle timeout must be > 0 ms: " + idleMs);
+        }
+        this.osm = osm;
+        this.profile = profile;
+        this.strategy = strategy;
+        this.tpLag = tpLag;
+        this.idleMs = idleMs;
+    }
+
+    /** A live matcher and the read times of its fixes that wait for their match. */
+    private static final class Live {
+        final Matcher matcher;
+        final ArrayDeque<long[]> ingest = new ArrayDeque<>();
+
+        Live(Matcher matcher) {
+            this.matcher = matcher;
+        }
+    }
+
+    @Override
+    public void open(OpenContext context) {
+        network = NetworkHolder.get(osm, profile);
+        MatchOptions d = MatchOptions.defaults();
+        options = d.withTp(d.tp().withLag(tpLag));
+        live = new HashMap<>();
+        matcherState = getRuntimeContext().getState(new ValueStateDescriptor<>("matcher",
+                MatcherStateSerializer.INSTANCE));
+        waiting = getRuntimeContext().getListState(new ListStateDescriptor<>("waiting",
+                TypeInformation.of(FleetFix.class)));
+        progress = getRuntimeContext().getState(new ValueStateDescriptor<>("progress",
+                TypeInformation.of(VehicleProgress.class)));
+        lateFixes = getRuntimeContext().getLongCounter(FleetJob.LATE_FIXES);
+        rows = getRuntimeContext().getLongCounter(FleetJob.ROWS);
+    }
+
+    @Override
+    public void processElement(FleetFix fix, Context ctx, Collector<MatchRow> out) throws Exception {
+        if (fix.timeMs() <= ctx.timerService().currentWatermark()) {
+            lateFixes.add(1);
+            ctx.output(LATE, fix);
+            return;
+        }
+        waiting.add(fix);
+        ctx.timerService().registerEventTimeTimer(fix.timeMs());
+    }
+
+    @Override
+    public void onTimer(long timestamp, OnTimerContext ctx, Collector<MatchRow> out) throws Exception {
+        String vehicle = ctx.getCurrentKey();
+        long watermark = ctx.timerService().currentWatermark();
+        List<FleetFix> due = new ArrayList<>();
+        List<FleetFix> rest = new ArrayList<>();
+        for (FleetFix f : waiting.get()) {
+            (f.timeMs() <= watermark ? due : rest).add(f);
+        }
+        VehicleProgress p = progress.value();
+        if (!due.isEmpty()) {
+            waiting.update(rest);
+            due.sort(Comparator.comparingLong(FleetFix::timeMs)); // stable: equal times keep their order
+            Live l = live(vehicle);
+            int index = p == null ? 0 : p.nextIndex();
+            for (FleetFix f : due) {
+                l.ingest.add(new long[] {index, f.ingestMs()});
+                emit(vehicle, l, l.matcher.update(f.toGpsFix(index++)), out);
+            }
+            matcherState.update(l.matcher.snapshot());
+            if (p != null) {
+                ctx.timerService().deleteEventTimeTimer(p.deadlineMs());
+            }
+            long last = due.get(due.size() - 1).timeMs();
+            p = new VehicleProgress(index, last, last + idleMs);
+            progress.update(p);
+            ctx.timerService().registerEventTimeTimer(p.deadlineMs());
+        }
+        if (p != null && timestamp >= p.deadlineMs()) {
+            Live l = live(vehicle);
+            emit(vehicle, l, l.matcher.finish(), out);
+            live.remove(vehicle);
+            matcherState.clear();
+            progress.clear();
+            int left = (matcherState.value() == null ? 0 : 1) + (progress.value() == null ? 0 : 1);
+            for (FleetFix ignored : waiting.get()) {
+                left++;
+            }
+            ctx.output(FINISHED, new VehicleFinished(vehicle, timestamp, watermark, p.nextIndex(), left));
+        }
+    }
+
+    /** The live matcher of the current vehicle: cached, or a fresh one restored from the state. */
+    private Live live(String vehicle) throws Exception {
+        Live l = live.get(vehicle);
+        if (l == null) {
+            l = new Live(MapMatching.matcher(network, strategy, options));
+            MatcherState s = matcherState.value();
+            if (s != null) {
+                l.matcher.restore(s);
+            }
+            live.put(vehicle, l);
+        }
+        return l;
+    }
+
+    private void emit(String vehicle, Live l, List<MatchedPoint> points, Collector<MatchRow> out) {
+        rows.add(points.size());
+        FleetProgress.ROWS.addAndGet(points.size());
+        for (MatchedPoint m : points) {
+            int index = m.fix().index();
+            long ingest = -1;
+            while (!l.ingest.isEmpty() && l.ingest.peek()[0] <= index) {
+                long[] w = l.ingest.poll();
+                if (w[0] == index) {
+                    ingest = w[1];
+                }
+            }
+            out.collect(new MatchRow(vehicle, m.fix().time().toEpochMilli(), ingest, MatchesCsv.line(m)));
+        }
+    }
+}

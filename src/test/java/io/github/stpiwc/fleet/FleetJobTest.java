@@ -1,0 +1,203 @@
+package io.github.stpiwc.fleet;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.locks.LockSupport;
+import org.apache.flink.api.common.JobExecutionResult;
+import org.apache.flink.api.common.functions.OpenContext;
+import org.apache.flink.api.common.functions.RichMapFunction;
+import org.apache.flink.api.common.state.CheckpointListener;
+import org.apache.flink.runtime.testutils.MiniClusterResourceConfiguration;
+import org.apache.flink.streaming.api.functions.sink.legacy.SinkFunction;
+import org.apache.flink.test.junit5.MiniClusterExtension;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The fleet job on a real Flink mini cluster (one task manager, four slots, matching at parallelism 2)
+ * over a small fleet, six vehicles on a tiled recorded map, compared with the single-process run of
+ * each vehicle's fixes.
+ */
+class FleetJobTest {
+
+    @RegisterExtension
+    static final MiniClusterExtension CLUSTER = new MiniClusterExtension(new MiniClusterResourceConfiguration.Builder()
+            .setNumberTaskManagers(1).setNumberSlotsPerTaskManager(4).build());
+
+    @TempDir
+    Path dir;
+
+    private FleetOptions options(Path fixes, Path out) {
+        return FleetOptions.files(FleetRuns.MAP.toString(), fixes.toString(), out.toString(), 2).withCheckpointMs(100);
+    }
+
+    @Test
+    void eachVehicleGetsExactlyTheMatchesOfTheSingleProcessRun() throws Exception {
+        List<String> lines = FleetRuns.fleetLines();
+        Path out = dir.resolve("out");
+        JobExecutionResult r = FleetRuns.run(options(FleetRuns.FLEET, out), s -> s, s -> { });
+        Map<String, List<String>> expected = FleetRuns.reference(lines, Files.createDirectories(dir.resolve("trips")));
+        assertEquals(expected, FleetRuns.committedRows(out));
+        assertEquals(6, expected.size());
+        assertEquals(1800L, (Long) r.getAccumulatorResult(FleetJob.FIXES));
+        assertEquals(0L, (Long) r.getAccumulatorResult(FleetJob.LATE_FIXES));
+    }
+
+    @Test
+    void fixesShuffledWithinTheBoundGiveTheSameMatchesAndLaterOnesAreCountedAsLate() throws Exception {
+        long boundMs = 5_000;
+        List<String> lines = FleetRuns.fleetLines();
+        Random random = new Random(15);
+        List<double[]> keys = new ArrayList<>();
+        List<String> lateLines = new ArrayList<>();
+        int v3 = 0;
+        for (int i = 0; i < lines.size(); i++) {
+            String l = lines.get(i);
+            long t = java.time.Instant.parse(l.split(",")[1]).toEpochMilli();
+            // every fix moves by up to just under the bound; five of one vehicle by three bounds
+            boolean tooLate = l.startsWith("v0003,") && v3++ % 50 == 20;
+            if (tooLate) {
+                lateLines.add(l);
+            }
+            keys.add(new double[] {t + (tooLate ? 3 * boundMs : random.nextDouble() * (boundMs - 1)), i});
+        }
+        keys.sort(Comparator.comparingDouble(k -> k[0]));
+        List<String> shuffled = new ArrayList<>();
+        for (double[] k : keys) {
+            shuffled.add(lines.get((int) k[1]));
+        }
+        assertEquals(6, lateLines.size());
+        assertTrue(!shuffled.equals(lines), "the order changed");
+        Path out = dir.resolve("out");
+        JobExecutionResult r = FleetRuns.run(options(FleetRuns.write(dir.resolve("shuffled.csv"), shuffled), out)
+                .withOrder(boundMs, 120_000), s -> s, s -> { });
+
+        assertEquals(6L, (Long) r.getAccumulatorResult(FleetJob.LATE_FIXES), "late: "
+                + FleetRuns.committedLines(out.resolve("late"), false) + " expected " + lateLines);
+        List<String> kept = new ArrayList<>(lines);
+        kept.removeAll(lateLines);
+        Map<String, List<String>> expected = FleetRuns.reference(kept, Files.createDirectories(dir.resolve("trips")));
+        assertEquals(expected, FleetRuns.committedRows(out), "the same matches as the single-process run in order"
+                + " (v0003 without its six late fixes)");
+        List<String> written = FleetRuns.committedLines(out.resolve("late"), false);
+        assertEquals(lateLines.stream().map(FleetJobTest::instant).sorted().toList(),
+                written.stream().map(FleetJobTest::instant).sorted().toList(), "the late fixes are written out");
+    }
+
+    @Test
+    void aTaskFailingOnceAfterACheckpointRestartsAndCommitsExactlyTheFailureFreeOutput() throws Exception {
+        FailOnce.reset();
+        FleetProgress.FIXES.set(0);
+        Path out = dir.resolve("out");
+        FleetRuns.run(options(FleetRuns.FLEET, out), in -> in.map(new Slowly()).name("slowly").setParallelism(1),
+                s -> s.map(new FailOnce()).name("fails once"), s -> { });
+
+        assertTrue(FailOnce.FAILED.get(), "the task threw");
+        assertTrue(FailOnce.CHECKPOINTS_BEFORE.get() >= 1, "after a checkpoint");
+        assertTrue(FailOnce.ATTEMPTS.contains(1), "and ran again: attempts " + FailOnce.ATTEMPTS);
+        long read = FleetProgress.FIXES.get();
+        assertTrue(read > 1800 && read < 2 * 1800, "the source resumed from the checkpoint, not from the start: "
+                + read + " fixes read in all");
+        Map<String, List<String>> expected = FleetRuns.reference(FleetRuns.fleetLines(),
+                Files.createDirectories(dir.resolve("trips")));
+        assertEquals(expected, FleetRuns.committedRows(out), "no match lost, none duplicated");
+    }
+
+    @Test
+    void aVehicleSilentForTheIdleTimeoutIsFinishedMidStreamAndItsStateIsGone() throws Exception {
+        List<String> lines = FleetRuns.fleetLines();
+        List<String> cut = new ArrayList<>();
+        int v0 = 0;
+        for (String l : lines) {
+            if (!l.startsWith("v0000,") || v0++ < 150) {
+                cut.add(l);
+            }
+        }
+        Collected.FINISHED.clear();
+        Path out = dir.resolve("out");
+        FleetRuns.run(options(FleetRuns.write(dir.resolve("cut.csv"), cut), out).withOrder(5_000, 20_000), s -> s,
+                s -> s.finished().addSink(new Collected()).setParallelism(1));
+
+        VehicleFinished first = Collected.FINISHED.stream().filter(f -> f.vehicleId().equals("v0000")).findFirst()
+                .orElseThrow();
+        assertTrue(first.watermarkMs() < Long.MAX_VALUE, "finished while the others still drove: " + first);
+        assertEquals(150, first.fixes());
+        assertEquals(0, first.stateLeft(), "its keyed state is cleared");
+        assertEquals(6, Collected.FINISHED.size(), "every vehicle finished once: " + Collected.FINISHED);
+        Map<String, List<String>> expected = FleetRuns.reference(cut, Files.createDirectories(dir.resolve("trips")));
+        assertEquals(expected, FleetRuns.committedRows(out), "its pending matches were flushed");
+    }
+
+    private static java.time.Instant instant(String line) {
+        return java.time.Instant.parse(line.split(",")[1]);
+    }
+
+    /** Collects the finished trips of a run in this JVM. */
+    static final class Collected implements SinkFunction<VehicleFinished> {
+        static final ConcurrentLinkedQueue<VehicleFinished> FINISHED = new ConcurrentLinkedQueue<>();
+
+        @Override
+        public void invoke(VehicleFinished value, Context context) {
+            FINISHED.add(value);
+        }
+    }
+
+    /** Passes the input on at about a fix per millisecond, so that checkpoints complete mid-stream. */
+    static final class Slowly implements org.apache.flink.api.common.functions.MapFunction<FixInput, FixInput> {
+        @Override
+        public FixInput map(FixInput in) {
+            LockSupport.parkNanos(1_000_000);
+            return in;
+        }
+    }
+
+    /** Passes matched rows on, and throws once: at the first row after its 300th once a checkpoint has completed. */
+    static final class FailOnce extends RichMapFunction<MatchRow, MatchRow> implements CheckpointListener {
+        static final AtomicBoolean FAILED = new AtomicBoolean();
+        static final AtomicInteger CHECKPOINTS_BEFORE = new AtomicInteger();
+        static final Set<Integer> ATTEMPTS = ConcurrentHashMap.newKeySet();
+        private transient boolean checkpointed;
+        private transient long rows;
+
+        static void reset() {
+            FAILED.set(false);
+            CHECKPOINTS_BEFORE.set(0);
+            ATTEMPTS.clear();
+        }
+
+        @Override
+        public void open(OpenContext context) {
+            ATTEMPTS.add(getRuntimeContext().getTaskInfo().getAttemptNumber());
+        }
+
+        @Override
+        public MatchRow map(MatchRow row) {
+            if (++rows > 300 && checkpointed && FAILED.compareAndSet(false, true)) {
+                throw new IllegalStateException("a failure injected by the test, after a checkpoint");
+            }
+            return row;
+        }
+
+        @Override
+        public void notifyCheckpointComplete(long checkpointId) {
+            checkpointed = true;
+            if (!FAILED.get()) {
+                CHECKPOINTS_BEFORE.incrementAndGet();
+            }
+        }
+    }
+}
