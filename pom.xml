@@ -22,8 +22,8 @@
     <fastdoubleparser.version>2.0.1</fastdoubleparser.version>
     <progressbar.version>0.10.2</progressbar.version>
     <junit.version>5.14.2</junit.version>
-    <!-- JUnit tags the default test run leaves out; the browser profile runs only the browser tests -->
-    <test.excludedGroups>browser</test.excludedGroups>
+    <!-- JUnit tags the default test run leaves out; the browser and kafka profiles run only their tests -->
+    <test.excludedGroups>browser,kafka</test.excludedGroups>
     <test.groups></test.groups>
     <jazzer.version>0.30.0</jazzer.version>
     <archunit.version>1.5.1</archunit.version>
@@ -118,7 +118,7 @@
       <scope>test</scope>
     </dependency>
     <dependency>
-      <!-- a real Kafka broker in the test JVM (KRaft), for the kafka profile's tests -->
+      <!-- Kafka's server jars (kafka_2.13, kafka-server, kafka-raft ...): a real broker in the test JVM, KRaft, 127.0.0.1 -->
       <groupId>org.apache.kafka</groupId>
       <artifactId>kafka-test-common-runtime</artifactId>
       <version>${kafka.version}</version>
@@ -285,6 +285,14 @@
       <id>browser</id>
       <properties>
         <test.groups>browser</test.groups>
+        <test.excludedGroups></test.excludedGroups>
+      </properties>
+    </profile>
+    <!-- mvn -Pkafka test: the fleet job against a real Kafka broker started in the test JVM (KRaft, 127.0.0.1) -->
+    <profile>
+      <id>kafka</id>
+      <properties>
+        <test.groups>kafka</test.groups>
         <test.excludedGroups></test.excludedGroups>
       </properties>
     </profile>

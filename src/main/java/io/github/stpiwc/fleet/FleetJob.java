@@ -6,6 +6,7 @@ import java.time.Instant;
 import java.util.Locale;
 import java.util.function.UnaryOperator;
 import org.apache.flink.api.common.eventtime.WatermarkStrategy;
+import org.apache.flink.api.common.serialization.SerializationSchema;
 import org.apache.flink.api.common.serialization.SimpleStringEncoder;
 import org.apache.flink.api.common.typeinfo.Types;
 import org.apache.flink.api.connector.source.Source;
@@ -140,13 +141,33 @@ public final class FleetJob {
         return b.build();
     }
 
+    /** A matched row's Kafka key: its vehicle, so that a vehicle's rows stay in one partition, in order. */
+    static final class VehicleKey implements SerializationSchema<MatchRow> {
+        private static final long serialVersionUID = 1L;
+
+        @Override
+        public byte[] serialize(MatchRow row) {
+            return row.vehicleId().getBytes(StandardCharsets.UTF_8);
+        }
+    }
+
+    /** A matched row's Kafka value: its output line. */
+    static final class RowLine implements SerializationSchema<MatchRow> {
+        private static final long serialVersionUID = 1L;
+
+        @Override
+        public byte[] serialize(MatchRow row) {
+            return row.line().getBytes(StandardCharsets.UTF_8);
+        }
+    }
+
     private static KafkaSink<MatchRow> kafkaSink(FleetOptions o) {
         return KafkaSink.<MatchRow>builder()
                 .setBootstrapServers(o.kafkaBootstrap())
                 .setRecordSerializer(KafkaRecordSerializationSchema.<MatchRow>builder()
                         .setTopic(o.outTopic())
-                        .setKeySerializationSchema(r -> r.vehicleId().getBytes(StandardCharsets.UTF_8))
-                        .setValueSerializationSchema(r -> r.line().getBytes(StandardCharsets.UTF_8))
+                        .setKeySerializationSchema(new VehicleKey())
+                        .setValueSerializationSchema(new RowLine())
                         .build())
                 .setDeliveryGuarantee(DeliveryGuarantee.EXACTLY_ONCE)
                 .setTransactionalIdPrefix("stp-iwc-fleet-" + o.outTopic())
