@@ -31,9 +31,10 @@ import org.apache.flink.util.OutputTag;
  * keyed state until the watermark passes its time (fixes arrive out of order up to the watermark's
  * bound), then goes to the vehicle's matcher; a fix at or behind the watermark is late and goes to
  * {@link #LATE}. The matcher's state is a {@link MatcherState} value in keyed state, updated after
- * every fix, so a checkpoint carries it and a restarted job continues exactly; the live matchers are a
- * cache of it, rebuilt from the state after a restart. A vehicle silent for the idle timeout (event
- * time) is finished: its pending matches come out and its state is cleared.
+ * every fix, so a checkpoint carries it and a restarted job continues exactly. Each task has one
+ * matcher (a TP matcher holds routing arrays the size of the network, too much for one per vehicle),
+ * restored from the vehicle's state whenever it turns to another vehicle. A vehicle silent for the
+ * idle timeout (event time) is finished: its pending matches come out and its state is cleared.
  */
 public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix, MatchRow> {
 
@@ -52,7 +53,12 @@ public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix,
 
     private transient RoadNetwork network;
     private transient MatchOptions options;
-    private transient Map<String, Live> live;
+    /** The task's matcher, holding the trip of {@link #loaded} (none: {@code null}). */
+    private transient Matcher matcher;
+    private transient MatcherState fresh;
+    private transient String loaded;
+    /** Per vehicle, the read times of its fed fixes whose match has not come out yet: index, ms. */
+    private transient Map<String, ArrayDeque<long[]>> ingest;
     private transient ValueState<MatcherState> matcherState;
     private transient ListState<FleetFix> waiting;
     private transient ValueState<VehicleProgress> progress;
@@ -76,22 +82,15 @@ public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix,
         this.idleMs = idleMs;
     }
 
-    /** A live matcher and the read times of its fixes that wait for their match. */
-    private static final class Live {
-        final Matcher matcher;
-        final ArrayDeque<long[]> ingest = new ArrayDeque<>();
-
-        Live(Matcher matcher) {
-            this.matcher = matcher;
-        }
-    }
-
     @Override
     public void open(OpenContext context) {
         network = NetworkHolder.get(osm, profile);
         MatchOptions d = MatchOptions.defaults();
         options = d.withTp(d.tp().withLag(tpLag));
-        live = new HashMap<>();
+        matcher = MapMatching.matcher(network, strategy, options);
+        fresh = matcher.snapshot();
+        loaded = null;
+        ingest = new HashMap<>();
         matcherState = getRuntimeContext().getState(new ValueStateDescriptor<>("matcher",
                 MatcherStateSerializer.INSTANCE));
         waiting = getRuntimeContext().getListState(new ListStateDescriptor<>("waiting",
@@ -126,13 +125,14 @@ public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix,
         if (!due.isEmpty()) {
             waiting.update(rest);
             due.sort(Comparator.comparingLong(FleetFix::timeMs)); // stable: equal times keep their order
-            Live l = live(vehicle);
+            Matcher m = matcherOf(vehicle);
+            ArrayDeque<long[]> read = ingest.computeIfAbsent(vehicle, k -> new ArrayDeque<>());
             int index = p == null ? 0 : p.nextIndex();
             for (FleetFix f : due) {
-                l.ingest.add(new long[] {index, f.ingestMs()});
-                emit(vehicle, l, l.matcher.update(f.toGpsFix(index++)), out);
+                read.add(new long[] {index, f.ingestMs()});
+                emit(vehicle, read, m.update(f.toGpsFix(index++)), out);
             }
-            matcherState.update(l.matcher.snapshot());
+            matcherState.update(m.snapshot());
             if (p != null) {
                 ctx.timerService().deleteEventTimeTimer(p.deadlineMs());
             }
@@ -142,9 +142,9 @@ public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix,
             ctx.timerService().registerEventTimeTimer(p.deadlineMs());
         }
         if (p != null && timestamp >= p.deadlineMs()) {
-            Live l = live(vehicle);
-            emit(vehicle, l, l.matcher.finish(), out);
-            live.remove(vehicle);
+            emit(vehicle, ingest.getOrDefault(vehicle, new ArrayDeque<>()), matcherOf(vehicle).finish(), out);
+            ingest.remove(vehicle);
+            loaded = null;
             matcherState.clear();
             progress.clear();
             int left = (matcherState.value() == null ? 0 : 1) + (progress.value() == null ? 0 : 1);
@@ -155,28 +155,24 @@ public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix,
         }
     }
 
-    /** The live matcher of the current vehicle: cached, or a fresh one restored from the state. */
-    private Live live(String vehicle) throws Exception {
-        Live l = live.get(vehicle);
-        if (l == null) {
-            l = new Live(MapMatching.matcher(network, strategy, options));
+    /** The task's matcher, holding the vehicle's trip: restored from its state unless it holds it already. */
+    private Matcher matcherOf(String vehicle) throws Exception {
+        if (!vehicle.equals(loaded)) {
             MatcherState s = matcherState.value();
-            if (s != null) {
-                l.matcher.restore(s);
-            }
-            live.put(vehicle, l);
+            matcher.restore(s == null ? fresh : s);
+            loaded = vehicle;
         }
-        return l;
+        return matcher;
     }
 
-    private void emit(String vehicle, Live l, List<MatchedPoint> points, Collector<MatchRow> out) {
+    private void emit(String vehicle, ArrayDeque<long[]> read, List<MatchedPoint> points, Collector<MatchRow> out) {
         rows.add(points.size());
         FleetProgress.ROWS.addAndGet(points.size());
         for (MatchedPoint m : points) {
             int index = m.fix().index();
             long ingest = -1;
-            while (!l.ingest.isEmpty() && l.ingest.peek()[0] <= index) {
-                long[] w = l.ingest.poll();
+            while (!read.isEmpty() && read.peek()[0] <= index) {
+                long[] w = read.poll();
                 if (w[0] == index) {
                     ingest = w[1];
                 }

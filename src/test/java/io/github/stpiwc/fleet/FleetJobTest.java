@@ -146,6 +146,21 @@ class FleetJobTest {
         return java.time.Instant.parse(line.split(",")[1]);
     }
 
+    @Test
+    void badLinesAreCountedAndWrittenWithTheirFileAndLineAndTheStreamGoesOn() throws Exception {
+        List<String> lines = new ArrayList<>(FleetRuns.fleetLines().subList(0, 600));
+        lines.add(100, "v0001,2015-01-01T00:00:30Z,41.7,twelve,3");
+        lines.add(300, "v0002;2015-01-01T00:01:00Z;41.7;12.6");
+        Path out = dir.resolve("out");
+        JobExecutionResult r = FleetRuns.run(options(FleetRuns.write(dir.resolve("bad.csv"), lines), out), s -> s,
+                s -> { });
+        assertEquals(2L, (Long) r.getAccumulatorResult(FleetJob.BAD_LINES));
+        assertEquals(List.of("bad.csv:102: longitude 'twelve' is not a number in [-180, 180]",
+                        "bad.csv:302: 1 fields, need vehicle_id,timestamp,latitude,longitude[,speed]"),
+                FleetRuns.committedLines(out.resolve("bad"), false).stream().sorted().toList());
+        assertEquals(600, FleetRuns.committedRows(out).values().stream().mapToInt(List::size).sum());
+    }
+
     /** Collects the finished trips of a run in this JVM. */
     static final class Collected implements SinkFunction<VehicleFinished> {
         static final ConcurrentLinkedQueue<VehicleFinished> FINISHED = new ConcurrentLinkedQueue<>();
