@@ -24,14 +24,19 @@
     <!-- the PBF format's own protobuf messages (OSM's osmpbf); PbfReader says why this one -->
     <osmpbf.version>1.6.0</osmpbf.version>
     <junit.version>5.14.2</junit.version>
-    <!-- JUnit tags the default test run leaves out; the browser profile runs only the browser tests -->
-    <test.excludedGroups>browser</test.excludedGroups>
+    <!-- JUnit tags the default test run leaves out; the browser and kafka profiles run only their tests -->
+    <test.excludedGroups>browser,kafka</test.excludedGroups>
     <test.groups></test.groups>
     <jazzer.version>0.30.0</jazzer.version>
     <archunit.version>1.5.1</archunit.version>
     <!-- Jazzer's sanitizer hooks cost seconds to install: off for the seed-only runs of mvn test,
          on for fuzzing with -Djazzer.hooks=true (README.md, Fuzzing) -->
     <jazzer.hooks>false</jazzer.hooks>
+    <!-- the fleet job (io.github.stpiwc.fleet): Flink and the Kafka connector built for it -->
+    <flink.version>2.2.1</flink.version>
+    <flink-kafka.version>5.0.0-2.2</flink-kafka.version>
+    <kafka.version>4.2.0</kafka.version>
+    <slf4j.version>2.0.17</slf4j.version>
   </properties>
 
   <dependencyManagement>
@@ -87,6 +92,68 @@
       <groupId>me.tongfei</groupId>
       <artifactId>progressbar</artifactId>
       <version>${progressbar.version}</version>
+    </dependency>
+    <!-- the fleet job: in target/stp-iwc-fleet.jar only, never in the CLI jar (shade executions below) -->
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-streaming-java</artifactId>
+      <version>${flink.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-clients</artifactId>
+      <version>${flink.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-connector-files</artifactId>
+      <version>${flink.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-connector-datagen</artifactId>
+      <version>${flink.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-connector-kafka</artifactId>
+      <version>${flink-kafka.version}</version>
+    </dependency>
+    <dependency>
+      <!-- Flink logs through SLF4J: the fleet jar says nothing but its own progress and errors -->
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-api</artifactId>
+      <version>${slf4j.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-nop</artifactId>
+      <version>${slf4j.version}</version>
+      <scope>runtime</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.flink</groupId>
+      <artifactId>flink-test-utils</artifactId>
+      <version>${flink.version}</version>
+      <scope>test</scope>
+      <exclusions>
+        <exclusion>
+          <groupId>org.apache.logging.log4j</groupId>
+          <artifactId>log4j-slf4j-impl</artifactId>
+        </exclusion>
+        <exclusion>
+          <!-- no JUnit 4 tests here -->
+          <groupId>org.junit.vintage</groupId>
+          <artifactId>junit-vintage-engine</artifactId>
+        </exclusion>
+      </exclusions>
+    </dependency>
+    <dependency>
+      <!-- Kafka's server jars (kafka_2.13, kafka-server, kafka-raft ...): a real broker in the test JVM, KRaft, 127.0.0.1 -->
+      <groupId>org.apache.kafka</groupId>
+      <artifactId>kafka-test-common-runtime</artifactId>
+      <version>${kafka.version}</version>
+      <scope>test</scope>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -153,16 +220,72 @@
         <artifactId>maven-shade-plugin</artifactId>
         <version>3.6.0</version>
         <executions>
+          <!-- the CLI: the library and its own dependencies only, no Flink, no Kafka -->
           <execution>
+            <id>cli</id>
             <phase>package</phase>
             <goals><goal>shade</goal></goals>
             <configuration>
-              <finalName>stp-iwc</finalName>
+              <outputFile>${project.build.directory}/stp-iwc.jar</outputFile>
               <createDependencyReducedPom>false</createDependencyReducedPom>
+              <artifactSet>
+                <includes>
+                  <include>io.github.stpiwc:stp-iwc</include>
+                  <include>org.jgrapht:*</include>
+                  <include>org.jheaps:*</include>
+                  <include>org.apfloat:*</include>
+                  <include>info.picocli:*</include>
+                  <include>org.locationtech.jts:*</include>
+                  <include>org.apache.commons:commons-csv</include>
+                  <include>commons-io:commons-io</include>
+                  <include>commons-codec:commons-codec</include>
+                  <include>com.fasterxml.jackson.core:*</include>
+                  <include>ch.randelshofer:*</include>
+                  <include>me.tongfei:*</include>
+                  <include>org.jline:*</include>
+                </includes>
+              </artifactSet>
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>io.github.stpiwc.cli.Main</mainClass>
                   <!-- libraries such as the double parser ship faster classes for Java 17 -->
+                  <manifestEntries>
+                    <Multi-Release>true</Multi-Release>
+                  </manifestEntries>
+                </transformer>
+              </transformers>
+              <filters>
+                <filter>
+                  <artifact>io.github.stpiwc:stp-iwc</artifact>
+                  <excludes>
+                    <exclude>io/github/stpiwc/fleet/**</exclude>
+                  </excludes>
+                </filter>
+                <filter>
+                  <artifact>*:*</artifact>
+                  <excludes>
+                    <exclude>META-INF/*.SF</exclude>
+                    <exclude>META-INF/*.DSA</exclude>
+                    <exclude>META-INF/*.RSA</exclude>
+                    <exclude>META-INF/MANIFEST.MF</exclude>
+                    <exclude>module-info.class</exclude>
+                  </excludes>
+                </filter>
+              </filters>
+            </configuration>
+          </execution>
+          <!-- the fleet job: the library, Flink and the Kafka connector; runs embedded (java -jar) or by flink run -->
+          <execution>
+            <id>fleet</id>
+            <phase>package</phase>
+            <goals><goal>shade</goal></goals>
+            <configuration>
+              <outputFile>${project.build.directory}/stp-iwc-fleet.jar</outputFile>
+              <createDependencyReducedPom>false</createDependencyReducedPom>
+              <transformers>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
+                  <mainClass>io.github.stpiwc.fleet.FleetMain</mainClass>
                   <manifestEntries>
                     <Multi-Release>true</Multi-Release>
                   </manifestEntries>
@@ -193,6 +316,14 @@
       <id>browser</id>
       <properties>
         <test.groups>browser</test.groups>
+        <test.excludedGroups></test.excludedGroups>
+      </properties>
+    </profile>
+    <!-- mvn -Pkafka test: the fleet job against a real Kafka broker started in the test JVM (KRaft, 127.0.0.1) -->
+    <profile>
+      <id>kafka</id>
+      <properties>
+        <test.groups>kafka</test.groups>
         <test.excludedGroups></test.excludedGroups>
       </properties>
     </profile>

@@ -76,14 +76,19 @@ public final class MatchesCsv {
             for (Trip t : trips) {
                 for (MatchResult r : t.results()) {
                     for (MatchedPoint p : r.points()) {
-                        out.printRecord(row(p, t.name()));
+                        out.printRecord(values(p, t.name()));
                     }
                 }
             }
         }
     }
 
-    private static Object[] row(MatchedPoint p, String trip) {
+    /**
+     * The values of one point's row, in {@link Column} order (a stream job writes them too).
+     *
+     * @param trip the trip's name, in the {@code trip} column
+     */
+    public static Object[] values(MatchedPoint p, String trip) {
         boolean m = p.isMatched();
         SnappedPosition s = SnappedPosition.of(p);
         return new Object[] {p.fix().index(), p.fix().hasTime() ? DateTimeFormatter.ISO_INSTANT.format(p.fix().time()) : "",
@@ -96,6 +101,11 @@ public final class MatchesCsv {
             m ? RouteFiles.snapped(s.latDeg()) : "", m ? RouteFiles.snapped(s.lonDeg()) : "",
             m ? String.format(Locale.ROOT, "%.3f", s.offsetM()) : "", m ? p.segment().name() : "",
             m ? p.segment().highway() : "", trip};
+    }
+
+    /** One point's row as a line of CSV, without the line break. */
+    public static String line(MatchedPoint p, String trip) {
+        return CSVFormat.DEFAULT.format(values(p, trip));
     }
 
     private static String number(double v) {

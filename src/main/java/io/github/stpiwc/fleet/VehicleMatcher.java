@@ -1,0 +1,183 @@
+package io.github.stpiwc.fleet;
+
+import io.github.stpiwc.api.MapMatching;
+import io.github.stpiwc.api.MatchOptions;
+import io.github.stpiwc.gpx.MatchesCsv;
+import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.Matcher;
+import io.github.stpiwc.matching.MatcherState;
+import io.github.stpiwc.matching.Strategy;
+import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.RoadProfile;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import org.apache.flink.api.common.functions.OpenContext;
+import org.apache.flink.api.common.state.ListState;
+import org.apache.flink.api.common.state.ListStateDescriptor;
+import org.apache.flink.api.common.state.ValueState;
+import org.apache.flink.api.common.state.ValueStateDescriptor;
+import org.apache.flink.api.common.typeinfo.TypeInformation;
+import org.apache.flink.api.common.accumulators.LongCounter;
+import org.apache.flink.streaming.api.functions.KeyedProcessFunction;
+import org.apache.flink.util.Collector;
+import org.apache.flink.util.OutputTag;
+
+/**
+ * Matches the fixes of each vehicle online, one fix at a time, in event-time order. A fix waits in
+ * keyed state until the watermark passes its time (fixes arrive out of order up to the watermark's
+ * bound), then goes to the vehicle's matcher; a fix at or behind the watermark is late and goes to
+ * {@link #LATE}. The matcher's state is a {@link MatcherState} value in keyed state, updated after
+ * every fix, so a checkpoint carries it and a restarted job continues exactly. Each task has one
+ * matcher (a TP matcher holds routing arrays the size of the network, too much for one per vehicle),
+ * restored from the vehicle's state whenever it turns to another vehicle. A vehicle silent for the
+ * idle timeout (event time) is finished: its pending matches come out and its state is cleared.
+ */
+public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix, MatchRow> {
+
+    private static final long serialVersionUID = 1L;
+    /** Fixes that came later than the out-of-order bound allows: counted, written, not matched. */
+    public static final OutputTag<FleetFix> LATE = new OutputTag<>("late-fixes", TypeInformation.of(FleetFix.class));
+    /** One record per finished trip. */
+    public static final OutputTag<VehicleFinished> FINISHED =
+            new OutputTag<>("finished-vehicles", TypeInformation.of(VehicleFinished.class));
+
+    private final String osm;
+    private final RoadProfile profile;
+    private final Strategy strategy;
+    private final int tpLag;
+    private final long idleMs;
+
+    private transient RoadNetwork network;
+    private transient MatchOptions options;
+    /** The task's matcher, holding the trip of {@link #loaded} (none: {@code null}). */
+    private transient Matcher matcher;
+    private transient MatcherState fresh;
+    private transient String loaded;
+    /** Per vehicle, the read times of its fed fixes whose match has not come out yet: index, ms. */
+    private transient Map<String, ArrayDeque<long[]>> ingest;
+    private transient ValueState<MatcherState> matcherState;
+    private transient ListState<FleetFix> waiting;
+    private transient ValueState<VehicleProgress> progress;
+    private transient LongCounter lateFixes;
+    private transient LongCounter rows;
+
+    /**
+     * @param osm      the map, a path every task manager can read
+     * @param strategy the strategy of every vehicle
+     * @param tpLag    TP's online lag [fixes]
+     * @param idleMs   the idle timeout [ms of event time]
+     */
+    public VehicleMatcher(String osm, RoadProfile profile, Strategy strategy, int tpLag, long idleMs) {
+        if (idleMs <= 0) {
+            throw new IllegalArgumentException("idle timeout must be > 0 ms: " + idleMs);
+        }
+        this.osm = osm;
+        this.profile = profile;
+        this.strategy = strategy;
+        this.tpLag = tpLag;
+        this.idleMs = idleMs;
+    }
+
+    @Override
+    public void open(OpenContext context) {
+        network = NetworkHolder.get(osm, profile);
+        MatchOptions d = MatchOptions.defaults();
+        options = d.withTp(d.tp().withLag(tpLag));
+        matcher = MapMatching.matcher(network, strategy, options);
+        fresh = matcher.snapshot();
+        loaded = null;
+        ingest = new HashMap<>();
+        matcherState = getRuntimeContext().getState(new ValueStateDescriptor<>("matcher",
+                MatcherStateSerializer.INSTANCE));
+        waiting = getRuntimeContext().getListState(new ListStateDescriptor<>("waiting",
+                TypeInformation.of(FleetFix.class)));
+        progress = getRuntimeContext().getState(new ValueStateDescriptor<>("progress",
+                TypeInformation.of(VehicleProgress.class)));
+        lateFixes = getRuntimeContext().getLongCounter(FleetJob.LATE_FIXES);
+        rows = getRuntimeContext().getLongCounter(FleetJob.ROWS);
+    }
+
+    @Override
+    public void processElement(FleetFix fix, Context ctx, Collector<MatchRow> out) throws Exception {
+        if (fix.timeMs() <= ctx.timerService().currentWatermark()) {
+            lateFixes.add(1);
+            ctx.output(LATE, fix);
+            return;
+        }
+        waiting.add(fix);
+        ctx.timerService().registerEventTimeTimer(fix.timeMs());
+    }
+
+    @Override
+    public void onTimer(long timestamp, OnTimerContext ctx, Collector<MatchRow> out) throws Exception {
+        String vehicle = ctx.getCurrentKey();
+        long watermark = ctx.timerService().currentWatermark();
+        List<FleetFix> due = new ArrayList<>();
+        List<FleetFix> rest = new ArrayList<>();
+        for (FleetFix f : waiting.get()) {
+            (f.timeMs() <= watermark ? due : rest).add(f);
+        }
+        VehicleProgress p = progress.value();
+        if (!due.isEmpty()) {
+            waiting.update(rest);
+            due.sort(Comparator.comparingLong(FleetFix::timeMs)); // stable: equal times keep their order
+            Matcher m = matcherOf(vehicle);
+            ArrayDeque<long[]> read = ingest.computeIfAbsent(vehicle, k -> new ArrayDeque<>());
+            int index = p == null ? 0 : p.nextIndex();
+            for (FleetFix f : due) {
+                read.add(new long[] {index, f.ingestMs()});
+                emit(vehicle, read, m.update(f.toGpsFix(index++)), out);
+            }
+            matcherState.update(m.snapshot());
+            if (p != null) {
+                ctx.timerService().deleteEventTimeTimer(p.deadlineMs());
+            }
+            long last = due.get(due.size() - 1).timeMs();
+            p = new VehicleProgress(index, last, last + idleMs);
+            progress.update(p);
+            ctx.timerService().registerEventTimeTimer(p.deadlineMs());
+        }
+        if (p != null && timestamp >= p.deadlineMs()) {
+            emit(vehicle, ingest.getOrDefault(vehicle, new ArrayDeque<>()), matcherOf(vehicle).finish(), out);
+            ingest.remove(vehicle);
+            loaded = null;
+            matcherState.clear();
+            progress.clear();
+            int left = (matcherState.value() == null ? 0 : 1) + (progress.value() == null ? 0 : 1);
+            for (FleetFix ignored : waiting.get()) {
+                left++;
+            }
+            ctx.output(FINISHED, new VehicleFinished(vehicle, timestamp, watermark, p.nextIndex(), left));
+        }
+    }
+
+    /** The task's matcher, holding the vehicle's trip: restored from its state unless it holds it already. */
+    private Matcher matcherOf(String vehicle) throws Exception {
+        if (!vehicle.equals(loaded)) {
+            MatcherState s = matcherState.value();
+            matcher.restore(s == null ? fresh : s);
+            loaded = vehicle;
+        }
+        return matcher;
+    }
+
+    private void emit(String vehicle, ArrayDeque<long[]> read, List<MatchedPoint> points, Collector<MatchRow> out) {
+        rows.add(points.size());
+        FleetProgress.ROWS.addAndGet(points.size());
+        for (MatchedPoint m : points) {
+            int index = m.fix().index();
+            long ingest = -1;
+            while (!read.isEmpty() && read.peek()[0] <= index) {
+                long[] w = read.poll();
+                if (w[0] == index) {
+                    ingest = w[1];
+                }
+            }
+            out.collect(new MatchRow(vehicle, m.fix().time().toEpochMilli(), ingest, MatchesCsv.line(m, vehicle)));
+        }
+    }
+}
