@@ -243,6 +243,8 @@
                   <include>ch.randelshofer:*</include>
                   <include>me.tongfei:*</include>
                   <include>org.jline:*</include>
+                  <include>org.openstreetmap.pbf:*</include>
+                  <include>com.google.protobuf:*</include>
                 </includes>
               </artifactSet>
               <transformers>

@@ -45,14 +45,7 @@ public final class GpxWriter {
             throw new IllegalArgumentException("no GPX for an unmatched point");
         }
         try (Writer out = new BufferedWriter(Files.newBufferedWriter(file, StandardCharsets.UTF_8))) {
-            XMLStreamWriter x = FACTORY.createXMLStreamWriter(out);
-            x.writeStartDocument("UTF-8", "1.0");
-            x.writeCharacters("\n");
-            x.writeStartElement("gpx");
-            x.writeDefaultNamespace(NS);
-            x.writeAttribute("version", "1.1");
-            x.writeAttribute("creator", "stp-iwc");
-            x.writeCharacters("\n");
+            XMLStreamWriter x = start(out);
             x.writeStartElement("metadata");
             element(x, "name", p.strategy().code() + (p.hasWindowCounter() ? " candidates number " + p.windowCounter()
                     : " point " + p.fix().index()));
@@ -96,6 +89,19 @@ public final class GpxWriter {
         element(x, "name", name);
         element(x, "desc", "node " + n.osmId());
         x.writeEndElement();
+    }
+
+    /** A GPX 1.1 document on a writer, opened up to its {@code <gpx>} element. */
+    static XMLStreamWriter start(Writer out) throws XMLStreamException {
+        XMLStreamWriter x = FACTORY.createXMLStreamWriter(out);
+        x.writeStartDocument("UTF-8", "1.0");
+        x.writeCharacters("\n");
+        x.writeStartElement("gpx");
+        x.writeDefaultNamespace(NS);
+        x.writeAttribute("version", "1.1");
+        x.writeAttribute("creator", "stp-iwc");
+        x.writeCharacters("\n");
+        return x;
     }
 
     /** An element holding text only. */

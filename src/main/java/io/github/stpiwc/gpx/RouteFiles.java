@@ -20,7 +20,6 @@ import java.nio.file.Path;
 import java.time.format.DateTimeFormatter;
 import java.util.Collection;
 import java.util.Locale;
-import javax.xml.stream.XMLOutputFactory;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamWriter;
 import org.apache.commons.csv.CSVFormat;
@@ -39,8 +38,6 @@ public final class RouteFiles {
     public static final String[] CSV_HEADER = {"variant", "part", "seq", "way_id", "segment_index", "source_node",
         "target_node", "length_m"};
 
-    private static final String GPX_NS = "http://www.topografix.com/GPX/1/1";
-    private static final XMLOutputFactory XML = XMLOutputFactory.newFactory();
 
     private RouteFiles() {
     }
@@ -148,14 +145,7 @@ public final class RouteFiles {
      */
     public static void writeGpx(Path file, Route route, MatchResult result, RoadNetwork network) throws IOException {
         try (Writer out = new BufferedWriter(Files.newBufferedWriter(file, StandardCharsets.UTF_8))) {
-            XMLStreamWriter x = XML.createXMLStreamWriter(out);
-            x.writeStartDocument("UTF-8", "1.0");
-            x.writeCharacters("\n");
-            x.writeStartElement("gpx");
-            x.writeDefaultNamespace(GPX_NS);
-            x.writeAttribute("version", "1.1");
-            x.writeAttribute("creator", "stp-iwc");
-            x.writeCharacters("\n");
+            XMLStreamWriter x = GpxWriter.start(out);
             String code = result.strategy().code();
             if (route != null) {
                 x.writeStartElement("trk");
