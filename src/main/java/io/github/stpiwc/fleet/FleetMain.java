@@ -146,12 +146,15 @@ public final class FleetMain implements Callable<Integer> {
         return null;
     }
 
+    /** Whether standard error is a terminal: the progress line then rewrites itself, else it is a line every 10 s. */
+    private static final boolean TTY = System.console() != null;
+
     private static void progress(long t0) {
         try {
             while (!Thread.currentThread().isInterrupted()) {
-                Thread.sleep(1000);
-                System.err.printf(Locale.ROOT, "\r%,d fixes read, %,d matches out, %.0f s", FleetProgress.FIXES.get(),
-                        FleetProgress.ROWS.get(), (System.nanoTime() - t0) / 1e9);
+                Thread.sleep(TTY ? 1000 : 10_000);
+                System.err.printf(Locale.ROOT, (TTY ? "\r" : "") + "%,d fixes read, %,d matches out, %.0f s" + (TTY ? ""
+                        : "%n"), FleetProgress.FIXES.get(), FleetProgress.ROWS.get(), (System.nanoTime() - t0) / 1e9);
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
@@ -162,7 +165,8 @@ public final class FleetMain implements Callable<Integer> {
         long fixesIn = count(r, FleetJob.FIXES);
         long late = count(r, FleetJob.LATE_FIXES);
         long bad = count(r, FleetJob.BAD_LINES);
-        System.err.printf(Locale.ROOT, "\r%,d fixes in %.1f s (%,.0f fixes/s), %,d matches%s, %,d late%s, %,d bad lines%s%n",
+        System.err.printf(Locale.ROOT, (TTY ? "%n" : "") + "%,d fixes in %.1f s (%,.0f fixes/s), %,d matches%s, %,d late%s, "
+                        + "%,d bad lines%s%n",
                 fixesIn, seconds, fixesIn / seconds, count(r, FleetJob.ROWS),
                 o.out() == null ? "" : " in " + Path.of(o.out(), "matches"), late,
                 late > 0 && o.out() != null ? " (" + Path.of(o.out(), "late") + ")" : "", bad,
