@@ -73,10 +73,7 @@ public final class GpxWriter {
             x.writeEndElement();
             x.writeEndElement();
             x.writeCharacters("\n");
-            x.writeEndElement();
-            x.writeCharacters("\n");
-            x.writeEndDocument();
-            x.close();
+            end(x);
         } catch (XMLStreamException e) {
             throw new IOException("cannot write " + file + ": " + e.getMessage(), e);
         }
@@ -102,6 +99,14 @@ public final class GpxWriter {
         x.writeAttribute("creator", "stp-iwc");
         x.writeCharacters("\n");
         return x;
+    }
+
+    /** Closes the {@code <gpx>} element and the document. */
+    static void end(XMLStreamWriter x) throws XMLStreamException {
+        x.writeEndElement();
+        x.writeCharacters("\n");
+        x.writeEndDocument();
+        x.close();
     }
 
     /** An element holding text only. */

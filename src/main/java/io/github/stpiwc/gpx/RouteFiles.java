@@ -183,10 +183,7 @@ public final class RouteFiles {
             x.writeEndElement();
             x.writeEndElement();
             x.writeCharacters("\n");
-            x.writeEndElement();
-            x.writeCharacters("\n");
-            x.writeEndDocument();
-            x.close();
+            GpxWriter.end(x);
         } catch (XMLStreamException e) {
             throw new IOException("cannot write " + file + ": " + e.getMessage(), e);
         }
