@@ -149,24 +149,24 @@ public final class MapMatching {
 
     /**
      * Refuses a trip with fewer fixes than one of the strategies needs ({@link Strategy#minFixes()}),
-     * naming how many rows were skipped as bad.
+     * naming how many rows were skipped as bad, or without times for a strategy that needs them.
      */
     public static void requireMatchable(Trajectory t, Collection<Strategy> strategies) {
         int need = 1;
         for (Strategy s : strategies) {
             need = Math.max(need, s.minFixes());
         }
-        for (Strategy s : strategies) {
-            if (s.needsTime() && !t.timed() && t.size() >= need) {
-                throw new TripTooShortException(t.source() + ": no times: nothing to match for " + s
-                        + " (the STP window needs the time of every fix; TP and nearest match a trip without times)");
-            }
-        }
         if (t.size() < need) {
             throw new TripTooShortException(t.source() + ": " + t.size() + " point" + (t.size() == 1 ? "" : "s")
                     + (t.skippedRows() > 0 ? " (" + t.skippedRows() + " bad rows skipped)" : "")
                     + ": nothing to match (" + (need == 3
                     ? "STP-IWC needs at least 3: the window of two fixes matches the third)" : "no fix)"));
+        }
+        for (Strategy s : strategies) {
+            if (s.needsTime() && !t.timed()) {
+                throw new TripTooShortException(t.source() + ": no times: nothing to match for " + s
+                        + " (the STP window needs the time of every fix; TP and nearest match a trip without times)");
+            }
         }
     }
 }

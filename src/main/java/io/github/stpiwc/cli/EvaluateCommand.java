@@ -128,7 +128,7 @@ final class EvaluateCommand implements Callable<Integer> {
         RoadNetwork network = null;
         try (ProgressBar bar = progressBar(tracks.size())) {
             for (Dataset.Track t : tracks) {
-                Path map = realPath(t.osm());
+                Path map = t.mapKey();
                 if (!map.equals(loadedMap)) {
                     // tracks that share a map (as subsampled copies do) load it once
                     network = MapMatching.loadNetwork(t.osm(), matching.roadProfile()).network();
@@ -185,14 +185,6 @@ final class EvaluateCommand implements Callable<Integer> {
             AtomicFile.write(perPoint, p -> ReportFormats.writePerPoint(p, report));
         }
         return ExitCodes.OK;
-    }
-
-    private static Path realPath(Path p) {
-        try {
-            return p.toRealPath();
-        } catch (java.io.IOException e) {
-            return p.toAbsolutePath().normalize();
-        }
     }
 
     private ProgressBar progressBar(int total) {

@@ -99,12 +99,8 @@ final class MatchCommand implements Callable<Integer> {
     @Mixin
     MatchingOptions matching;
 
-    /** One trip to match: the strategies that can match it, and its results once matched. */
-    private record Job(Trajectory trip, Set<Strategy> strategies, Map<Strategy, MatchResult> results) {
-    }
-
-    /** A map and the trips to match on it. */
-    private record Group(Path osm, List<Job> jobs) {
+    /** A map and the trips to match on it, each with the strategies that can match it. */
+    private record Group(Path osm, List<TripBatch.Task> jobs) {
     }
 
     @Override
@@ -141,7 +137,7 @@ final class MatchCommand implements Callable<Integer> {
             Set<String> folders = new HashSet<>();
             List<MatchesCsv.Trip> table = new ArrayList<>();
             boolean anyMatched = false;
-            Job single = null;
+            TripBatch.Done single = null;
             RoadNetwork singleNetwork = null;
             for (Group g : groups) {
                 if (g.jobs().isEmpty()) {
@@ -149,13 +145,13 @@ final class MatchCommand implements Callable<Integer> {
                 }
                 LoadedNetwork loaded = MapMatching.loadNetwork(g.osm(), profile);
                 RoadNetwork network = loaded.network();
-                List<Job> jobs = matchAll(g.jobs(), network, options);
+                List<TripBatch.Done> jobs = matchAll(g.jobs(), network, options);
                 OsmLoadReport load = loaded.report();
                 report.add(String.format(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways "
                                 + "kept, %d cut at missing nodes, %d without two known nodes)%s", g.osm(), load.segments(),
                         load.roadNodes(), profile.cliName(), load.waysKept(), load.waysSeen(), load.waysCut(),
                         load.waysWithoutNodes(), turns(network.turnRestrictions())));
-                for (Job j : jobs) {
+                for (TripBatch.Done j : jobs) {
                     String prefix = many ? folderOf(j.trip().name(), folders) + "/" : "";
                     if (!noGpx) {
                         files += RunFiles.writeCandidates(dir, prefix, j.results());
@@ -221,7 +217,7 @@ final class MatchCommand implements Callable<Integer> {
      * subsampled copies link it) share one load. A track's trips are named after the track.
      */
     private List<Group> datasetGroups(Set<Strategy> variants, TripOptions tripOptions, PrintWriter stderr) {
-        Map<Path, List<Job>> byMap = new LinkedHashMap<>();
+        Map<Path, List<TripBatch.Task>> byMap = new LinkedHashMap<>();
         Map<Path, Path> mapOf = new HashMap<>();
         for (Dataset.Track track : Dataset.tracks(dataset, null, null, false)) {
             List<Trajectory> named = new ArrayList<>();
@@ -230,12 +226,12 @@ final class MatchCommand implements Callable<Integer> {
                 String name = read.size() == 1 ? track.name() : track.name() + "/" + t.name();
                 named.add(new Trajectory(t.source(), name, t.fixes(), t.skippedRows(), t.readAs(), t.warnings()));
             }
-            Path real = realPath(track.osm());
+            Path real = track.mapKey();
             mapOf.putIfAbsent(real, track.osm());
             byMap.computeIfAbsent(real, k -> new ArrayList<>()).addAll(plan(named, variants, stderr, false));
         }
         List<Group> groups = new ArrayList<>();
-        for (Map.Entry<Path, List<Job>> e : byMap.entrySet()) {
+        for (Map.Entry<Path, List<TripBatch.Task>> e : byMap.entrySet()) {
             groups.add(new Group(mapOf.get(e.getKey()), e.getValue()));
         }
         if (groups.stream().allMatch(g -> g.jobs().isEmpty())) {
@@ -244,22 +240,15 @@ final class MatchCommand implements Callable<Integer> {
         return groups;
     }
 
-    private static Path realPath(Path p) {
-        try {
-            return p.toRealPath();
-        } catch (IOException e) {
-            return p.toAbsolutePath().normalize();
-        }
-    }
-
     /**
      * The strategies each trip can be matched with. A strategy that needs times is skipped for a trip
      * without them, said in one line; a trip too short for the strategies asked is skipped whole.
      *
      * @throws TripTooShortException when no trip is left to match
      */
-    private List<Job> plan(List<Trajectory> trips, Set<Strategy> asked, PrintWriter stderr, boolean required) {
-        List<Job> jobs = new ArrayList<>();
+    private List<TripBatch.Task> plan(List<Trajectory> trips, Set<Strategy> asked, PrintWriter stderr,
+                                      boolean required) {
+        List<TripBatch.Task> jobs = new ArrayList<>();
         TripTooShortException firstRefusal = null;
         for (Trajectory t : trips) {
             for (String w : t.warnings()) {
@@ -285,7 +274,7 @@ final class MatchCommand implements Callable<Integer> {
                         + asked + ": " + a.skipped().values().iterator().next()) : firstRefusal;
                 continue;
             }
-            jobs.add(new Job(t, a.run(), Map.of()));
+            jobs.add(new TripBatch.Task(t, a.run()));
         }
         stderr.flush();
         if (jobs.isEmpty() && required) {
@@ -296,18 +285,10 @@ final class MatchCommand implements Callable<Integer> {
     }
 
     /** Matches every trip, {@link #threads} at once, with a progress bar for many trips on a console. */
-    private List<Job> matchAll(List<Job> jobs, RoadNetwork network, MatchOptions options) {
-        List<TripBatch.Task> tasks = new ArrayList<>();
-        for (Job j : jobs) {
-            tasks.add(new TripBatch.Task(j.trip(), j.strategies()));
+    private List<TripBatch.Done> matchAll(List<TripBatch.Task> tasks, RoadNetwork network, MatchOptions options) {
+        try (ProgressBar bar = progressBar(tasks.size())) {
+            return TripBatch.match(network, tasks, options, threads, () -> step(bar));
         }
-        List<Job> done = new ArrayList<>();
-        try (ProgressBar bar = progressBar(jobs.size())) {
-            for (TripBatch.Done d : TripBatch.match(network, tasks, options, threads, () -> step(bar))) {
-                done.add(new Job(d.trip(), jobs.get(done.size()).strategies(), d.results()));
-            }
-        }
-        return done;
     }
 
     private static void step(ProgressBar bar) {

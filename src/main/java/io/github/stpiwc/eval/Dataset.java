@@ -34,6 +34,18 @@ public final class Dataset {
      * @param truth the true route
      */
     public record Track(String name, Path osm, Path trip, Path truth) {
+
+        /**
+         * The map as the file system knows it, links resolved: tracks whose maps have the same key
+         * share one file (as subsampled copies link it) and can share one load.
+         */
+        public Path mapKey() {
+            try {
+                return osm.toRealPath();
+            } catch (IOException e) {
+                return osm.toAbsolutePath().normalize();
+            }
+        }
     }
 
     /**

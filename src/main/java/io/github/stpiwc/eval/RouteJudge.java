@@ -4,6 +4,7 @@ import io.github.stpiwc.InputException;
 import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.geo.Planar;
 import io.github.stpiwc.matching.MatchedPoint;
+import io.github.stpiwc.matching.Route;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNode;
@@ -175,8 +176,7 @@ public final class RouteJudge {
                 GroundTruth.NodePair pair = GroundTruth.NodePair.of(e.first().osmId(), e.second().osmId());
                 driven.add(pair);
                 if (!window.contains(pair)) {
-                    offRoute += LocalFrame.distanceM(e.first().latDeg(), e.first().lonDeg(), e.second().latDeg(),
-                            e.second().lonDeg());
+                    offRoute += Route.lengthM(e);
                 }
             }
         }

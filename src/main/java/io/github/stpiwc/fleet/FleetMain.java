@@ -3,6 +3,7 @@ package io.github.stpiwc.fleet;
 import io.github.stpiwc.InputException;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.osm.RoadProfile;
+import io.github.stpiwc.tp.TpParameters;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -51,10 +52,10 @@ public final class FleetMain implements Callable<Integer> {
     int parallelism;
     @Option(names = "--variant", paramLabel = "S", defaultValue = "TP", description = "S0, GV, AV, iwc, TP or nearest (default ${DEFAULT-VALUE})")
     String variant;
-    @Option(names = "--tp-lag", paramLabel = "K", defaultValue = "2", description = "TP's online lag, 0-2 fixes (default ${DEFAULT-VALUE})")
-    int tpLag;
-    @Option(names = "--profile", paramLabel = "P", defaultValue = "car", description = "car or all (default ${DEFAULT-VALUE})")
-    String profile;
+    @Option(names = "--tp-lag", paramLabel = "K", description = "TP's online lag, 0-2 fixes (default ${DEFAULT-VALUE})")
+    int tpLag = TpParameters.defaults().lag();
+    @Option(names = "--profile", paramLabel = "car|all", description = "car or all (default car)")
+    RoadProfile profile = RoadProfile.CAR;
     @Option(names = "--max-out-of-order", paramLabel = "S", defaultValue = "5", description = "how far behind the latest fix a fix may come [s] (default ${DEFAULT-VALUE})")
     double maxOutOfOrderS;
     @Option(names = "--idle-timeout", paramLabel = "S", defaultValue = "120", description = "event time after its last fix at which a vehicle's trip is finished [s] (default ${DEFAULT-VALUE})")
@@ -69,6 +70,7 @@ public final class FleetMain implements Callable<Integer> {
     /** Runs the command line and returns its exit code. */
     public static int run(String... args) {
         CommandLine cl = new CommandLine(new FleetMain());
+        cl.setCaseInsensitiveEnumValuesAllowed(true);
         cl.setParameterExceptionHandler((e, a) -> {
             System.err.println("stp-iwc-fleet: " + e.getMessage());
             return 2;
@@ -80,10 +82,10 @@ public final class FleetMain implements Callable<Integer> {
     public Integer call() {
         FleetOptions o;
         try {
-            o = new FleetOptions(osm, RoadProfile.valueOf(profile.toUpperCase(Locale.ROOT)), Strategy.ofCode(variant),
+            o = new FleetOptions(osm, profile, Strategy.ofCode(variant),
                     tpLag, fixes, kafkaBootstrap, inTopic, kafkaBounded, out, outTopic, parallelism,
                     Math.round(maxOutOfOrderS * 1000), Math.round(idleS * 1000), Math.round(checkpointS * 1000));
-            MatchOptionsCheck.lag(tpLag);
+            TpParameters.defaults().withLag(tpLag); // refused here, before the job starts
         } catch (IllegalArgumentException e) {
             return fail(2, e.getMessage());
         }
@@ -203,12 +205,5 @@ public final class FleetMain implements Callable<Integer> {
     private static int fail(int code, String message) {
         System.err.println("stp-iwc-fleet: " + message);
         return code;
-    }
-
-    /** The TP lag as TP's parameters accept it, checked before the job starts. */
-    private static final class MatchOptionsCheck {
-        static void lag(int lag) {
-            io.github.stpiwc.tp.TpParameters.defaults().withLag(lag);
-        }
     }
 }

@@ -2,6 +2,7 @@ package io.github.stpiwc.fleet;
 
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.osm.RoadProfile;
+import io.github.stpiwc.tp.TpParameters;
 import java.io.Serializable;
 
 /**
@@ -57,7 +58,7 @@ public record FleetOptions(String osm, RoadProfile profile, Strategy strategy, i
 
     /** File input and output, TP online at its default lag, 5 s out of order, 120 s idle, checkpoints every second. */
     public static FleetOptions files(String osm, String fixes, String out, int parallelism) {
-        return new FleetOptions(osm, RoadProfile.CAR, Strategy.TP, io.github.stpiwc.tp.TpParameters.defaults().lag(),
+        return new FleetOptions(osm, RoadProfile.CAR, Strategy.TP, TpParameters.defaults().lag(),
                 fixes, null, null, false, out, null, parallelism, 5_000, 120_000, 1_000);
     }
 

@@ -16,6 +16,8 @@ import java.time.Instant;
 import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.Comparator;
+import java.util.HashSet;
+import java.util.Set;
 import java.util.stream.Stream;
 
 /**
@@ -43,11 +45,14 @@ public final class OutputDirectory implements AutoCloseable {
     private final Path staging;
     private final String stamp;
     private boolean done;
+    /** Folders of the staging folder made so far (the staging folder itself exists from the start). */
+    private final Set<Path> made = new HashSet<>();
 
     private OutputDirectory(Path dir, Path staging, String stamp) {
         this.dir = dir;
         this.staging = staging;
         this.stamp = stamp;
+        this.made.add(staging);
     }
 
     /**
@@ -197,10 +202,12 @@ public final class OutputDirectory implements AutoCloseable {
         if (!p.startsWith(staging) || p.equals(staging)) {
             throw new IllegalArgumentException("not a file name inside the run: " + name);
         }
-        try {
-            Files.createDirectories(p.getParent());
-        } catch (IOException e) {
-            throw new OutputException(dir + ": cannot write in the output folder (" + reason(e) + ")");
+        if (made.add(p.getParent())) {
+            try {
+                Files.createDirectories(p.getParent());
+            } catch (IOException e) {
+                throw new OutputException(dir + ": cannot write in the output folder (" + reason(e) + ")");
+            }
         }
         return p;
     }

@@ -1,6 +1,5 @@
 package io.github.stpiwc.matching;
 
-import io.github.stpiwc.geo.LocalFrame;
 import io.github.stpiwc.network.RoadEdge;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.GpsFix;
@@ -29,13 +28,13 @@ public final class NearestRoadMatcher implements Matcher {
     /** The nearest segment of the fix, at once; its travel direction is way order. */
     @Override
     public List<MatchedPoint> update(GpsFix fix) {
-        RoadEdge e = network.nearestSegment(fix.latDeg(), fix.lonDeg(), FIRST_RADIUS_M);
-        if (e == null) {
+        RoadNetwork.Nearest n = network.nearest(fix.latDeg(), fix.lonDeg(), FIRST_RADIUS_M);
+        if (n == null) {
             return List.of(MatchedPoint.unmatched(fix, MatchedPoint.NO_WINDOW, Strategy.NEAREST,
                     MatchStatus.NO_CANDIDATE));
         }
-        double d = RoadNetwork.distanceM(LocalFrame.at(fix.latDeg(), fix.lonDeg()), fix.latDeg(),
-                fix.lonDeg(), e);
+        RoadEdge e = n.segment();
+        double d = n.distanceM();
         return List.of(new MatchedPoint(fix, MatchedPoint.NO_WINDOW, Strategy.NEAREST, MatchStatus.MATCHED, 1, e,
                 e.first(), e.second(), d, d, Double.NaN, Double.NaN, Double.NaN, 0, null));
     }

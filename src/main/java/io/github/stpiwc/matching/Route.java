@@ -53,12 +53,12 @@ public record Route(Strategy strategy, List<Part> parts) {
 
         /** The k-th segment. */
         public RoadEdge segment(RoadNetwork network, int k) {
-            return network.edges().get(driven[k] >>> 1);
+            return network.edges().get(RouteLeg.segmentOf(driven[k]));
         }
 
         /** Whether the k-th segment is driven in way order. */
         public boolean inWayOrder(int k) {
-            return (driven[k] & 1) == 0;
+            return RouteLeg.inWayOrderOf(driven[k]);
         }
 
         /** The nodes it passes, in travel order, each once where two segments meet. */

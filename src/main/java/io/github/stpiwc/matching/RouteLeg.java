@@ -34,12 +34,22 @@ public record RouteLeg(boolean startsPart, int[] driven) implements Serializable
 
     /** The segment index of the k-th directed segment. */
     public int segment(int k) {
-        return driven[k] >>> 1;
+        return segmentOf(driven[k]);
     }
 
     /** Whether the k-th directed segment is driven in way order. */
     public boolean inWayOrder(int k) {
-        return (driven[k] & 1) == 0;
+        return inWayOrderOf(driven[k]);
+    }
+
+    /** The segment index of a directed segment. */
+    public static int segmentOf(int directed) {
+        return directed >>> 1;
+    }
+
+    /** Whether a directed segment is driven in way order. */
+    public static boolean inWayOrderOf(int directed) {
+        return (directed & 1) == 0;
     }
 
     /** The directed segment of a segment index and a direction. */

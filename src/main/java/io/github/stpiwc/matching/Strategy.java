@@ -11,28 +11,30 @@ import java.util.Set;
  */
 public enum Strategy {
     /** IWC with constant weights, thesis section 3.3.1, Algorithm 4. */
-    S0("S0", true, false, 3),
+    S0("S0", true, false, 3, true),
     /** Generalized IWC, thesis section 3.3.2, Algorithm 5. */
-    GV("GV", true, false, 3),
+    GV("GV", true, false, 3, true),
     /** Advanced IWC, thesis section 3.3.3, Algorithm 6. */
-    AV("AV", false, false, 3),
+    AV("AV", false, false, 3, true),
     /** Classic STP-IWC, thesis section 3.2, Algorithm 3. */
-    IWC("iwc", false, false, 3),
+    IWC("iwc", false, false, 3, true),
     /** Topology-aware matching beyond the thesis: a Viterbi path over the road network. */
-    TP("TP", false, true, 1),
+    TP("TP", false, true, 1, false),
     /** Point-to-curve (thesis section 1.3): each fix snapped to the nearest segment, the reference. */
-    NEAREST("nearest", true, false, 1);
+    NEAREST("nearest", true, false, 1, false);
 
     private final String code;
     private final boolean lowerWins;
     private final boolean followsPath;
     private final int minFixes;
+    private final boolean needsTime;
 
-    Strategy(String code, boolean lowerWins, boolean followsPath, int minFixes) {
+    Strategy(String code, boolean lowerWins, boolean followsPath, int minFixes, boolean needsTime) {
         this.code = code;
         this.lowerWins = lowerWins;
         this.followsPath = followsPath;
         this.minFixes = minFixes;
+        this.needsTime = needsTime;
     }
 
     /**
@@ -40,7 +42,7 @@ public enum Strategy {
      * a space-time cone); TP and nearest-road match a trace recorded without times.
      */
     public boolean needsTime() {
-        return minFixes == 3;
+        return needsTime;
     }
 
     /**

@@ -167,6 +167,21 @@ public final class RoadNetwork {
      * (way id, segment index). Empty network: {@code null}.
      */
     public RoadEdge nearestSegment(double latDeg, double lonDeg, double firstRadiusM) {
+        Nearest n = nearest(latDeg, lonDeg, firstRadiusM);
+        return n == null ? null : n.segment();
+    }
+
+    /**
+     * The nearest segment and its distance.
+     *
+     * @param segment   the segment
+     * @param distanceM the distance from the point to it, in a frame at the point [m]
+     */
+    public record Nearest(RoadEdge segment, double distanceM) {
+    }
+
+    /** {@link #nearestSegment}, with the distance the search measured. Empty network: {@code null}. */
+    public Nearest nearest(double latDeg, double lonDeg, double firstRadiusM) {
         if (edges.isEmpty()) {
             return null;
         }
@@ -178,11 +193,8 @@ public final class RoadNetwork {
             visitSegments(lonDeg - dLon, latDeg - dLat, lonDeg + dLon, latDeg + dLat, SegmentIndex.GRID, visitor);
             // only a segment within r is sure to be the nearest: one outside may be beaten by
             // a segment whose box lies outside this query
-            if (visitor.best != null && visitor.bestDistanceM <= r) {
-                return visitor.best;
-            }
-            if (r > 4.0e7) {
-                return visitor.best;
+            if ((visitor.best != null && visitor.bestDistanceM <= r) || r > 4.0e7) {
+                return visitor.best == null ? null : new Nearest(visitor.best, visitor.bestDistanceM);
             }
         }
     }

@@ -54,8 +54,7 @@ public final class TripReader {
             throw new InputException(file, 0, 0, "holds " + trips.size() + " trips (a trip column splits it): "
                     + "read them all at once");
         }
-        return trips.isEmpty() ? new Trajectory(file, file.getFileName().toString(), List.of(), 0, "", List.of())
-                : trips.get(0);
+        return trips.get(0);
     }
 
     /**
