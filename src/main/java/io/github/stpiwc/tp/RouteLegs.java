@@ -70,18 +70,31 @@ final class RouteLegs {
             // on along the same segment, or a U-turn inside it
             return new RouteLeg(false, from.wayOrder() == s.wayOrder() ? new int[0] : new int[] {own});
         }
-        double toExit = (1 - from.t()) * graph.segmentLengthM(from.segment());
-        double straight = LocalFrame.distanceM(from.fix().latDeg(), from.fix().lonDeg(), bounding.latDeg(),
-                bounding.lonDeg());
-        int exit = from.wayOrder() ? graph.segmentSecond(from.segment()) : graph.segmentFirst(from.segment());
-        double boundM = DrivingTransitions.reachableM(probabilities, stp, from.fix(), bounding, straight);
-        router.searchFrom(exit, from.segment(), Math.max(0, boundM - toExit));
-        int[] path = router.pathToEnter(s.entry(graph), s.segment());
+        int[] path = pathBetween(from.segment(), from.wayOrder(), from.t(), from.fix(), s, bounding);
         if (path == null) {
             return new RouteLeg(true, new int[] {own});
         }
         int[] driven = Arrays.copyOf(path, path.length + 1);
         driven[path.length] = own;
         return new RouteLeg(false, driven);
+    }
+
+    /**
+     * The directed segments entered on the shortest drive from a position on one segment to state
+     * s on another, within the STP bound of their two fixes, s's own segment not included; null when
+     * s is not reached within it.
+     *
+     * @param t        the position on the segment left, from the node entered, in [0, 1]
+     * @param fromFix  the fix of that position
+     * @param bounding the fix whose STP window with {@code fromFix}'s bounds the drive
+     */
+    int[] pathBetween(int segment, boolean wayOrder, double t, GpsFix fromFix, DirectedCandidate s, GpsFix bounding) {
+        double toExit = (1 - t) * graph.segmentLengthM(segment);
+        double straight = LocalFrame.distanceM(fromFix.latDeg(), fromFix.lonDeg(), bounding.latDeg(),
+                bounding.lonDeg());
+        int exit = wayOrder ? graph.segmentSecond(segment) : graph.segmentFirst(segment);
+        double boundM = DrivingTransitions.reachableM(probabilities, stp, fromFix, bounding, straight);
+        router.searchFrom(exit, segment, Math.max(0, boundM - toExit));
+        return router.pathToEnter(s.entry(graph), s.segment());
     }
 }

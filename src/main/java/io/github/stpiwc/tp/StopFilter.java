@@ -24,18 +24,24 @@ final class StopFilter {
     }
 
     /**
-     * Whether a follower takes the next fix's segment rather than its leader's: when it lies nearer
-     * to it (it stayed near its leader but may have crossed a node on the way on).
+     * Which of the segments a follower may lie on it takes: the nearest to its fix, the first of
+     * those equally near (the leader's comes first, so a follower stays on it unless another lies
+     * nearer: it stayed near its leader but may have crossed a node on the way on).
      *
-     * @param next the segment decided for the next fix used; null when none is known
+     * @param way the leader's segment, those driven through to the next fix's, and the next fix's
+     * @return the index in {@code way}
      */
-    static boolean takesNext(GpsFix fix, RoadEdge own, RoadEdge next) {
-        if (next == null || next == own) {
-            return false;
-        }
+    static int nearest(GpsFix fix, RoadEdge[] way) {
         LocalFrame f = LocalFrame.at(fix.latDeg(), fix.lonDeg());
-        double dOwn = RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), own);
-        double dNext = RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), next);
-        return dNext < dOwn;
+        int best = 0;
+        double bestM = RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), way[0]);
+        for (int i = 1; i < way.length; i++) {
+            double d = RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), way[i]);
+            if (d < bestM) {
+                best = i;
+                bestM = d;
+            }
+        }
+        return best;
     }
 }

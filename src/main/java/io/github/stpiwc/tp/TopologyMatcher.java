@@ -5,6 +5,7 @@ import io.github.stpiwc.geo.Planar;
 import io.github.stpiwc.matching.MatchStatus;
 import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.matching.Matcher;
+import io.github.stpiwc.matching.RouteLeg;
 import io.github.stpiwc.matching.MatcherState;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.matching.TpDetail;
@@ -103,8 +104,7 @@ public final class TopologyMatcher implements Matcher {
         Layer leader = waitingLeader == null ? decoder.lastGivenOut() : waitingLeader;
         if (leader != null && leader.hasStates() && stops.follows(leader.fix, fix)) {
             if (waitingLeader == null) {
-                DirectedCandidate s = nearer(fix, leader, null);
-                return List.of(point(leader, leader, s, fix, false, fix));
+                return List.of(point(leader, leader, leader.decidedState(), fix, false, fix));
             }
             decoder.replaceNewest(leader.withFollower(new Layer.Follower(fix, index)));
             return List.of();
@@ -178,23 +178,62 @@ public final class TopologyMatcher implements Matcher {
             out.add(point(l, l, l.decidedState(), l.fix, l.column.back(l.decided) < 0, l.fix));
             if (l.followers.length > 0) {
                 Layer nextLayer = decoder.firstWithStates();
-                DirectedCandidate next = nextLayer == null ? null : nextLayer.decidedOrBest();
+                DirectedCandidate own = l.decidedState();
+                int[] way = onTheWay(l, nextLayer);
+                RoadEdge[] edges = new RoadEdge[way.length];
+                for (int i = 0; i < way.length; i++) {
+                    edges[i] = network.edges().get(RouteLeg.segmentOf(way[i]));
+                }
                 for (Layer.Follower f : l.followers) {
-                    DirectedCandidate s = nearer(f.fix(), l, next);
-                    // a follower that takes the next fix's state is driven to it within that fix's window
-                    boolean takesNext = s == next && s != l.decidedState();
-                    out.add(point(l, takesNext ? nextLayer : l, s, f.fix(), false,
-                            takesNext ? nextLayer.fix : f.fix()));
+                    int k = StopFilter.nearest(f.fix(), edges);
+                    if (k == 0) {
+                        out.add(point(l, l, own, f.fix(), false, f.fix()));
+                        continue;
+                    }
+                    // a follower on the way on is driven to it within the next fix's window
+                    DirectedCandidate s = k == way.length - 1 ? nextLayer.decidedOrBest()
+                            : through(f.fix(), edges[k], RouteLeg.inWayOrderOf(way[k]));
+                    out.add(point(l, nextLayer, s, f.fix(), false, nextLayer.fix));
                 }
             }
         }
         return out;
     }
 
-    /** The state a follower takes: its leader's, or the next fix's when it lies nearer to that segment. */
-    private DirectedCandidate nearer(GpsFix fix, Layer leader, DirectedCandidate next) {
-        DirectedCandidate own = leader.decidedState();
-        return next != null && StopFilter.takesNext(fix, edge(own), edge(next)) ? next : own;
+    /**
+     * The directed segments a follower of layer l may lie on (the stop rule lets go where the fixes
+     * settle nearer the road driven on): its leader's, then, in order, those the drive to the next
+     * fix's state enters on the way, and the next fix's. Only the leader's when no fix with states
+     * follows, or the next one lies on the same segment; the leader's and the next's while the next
+     * is not decided, or when the drive between them is not found within their STP bound.
+     */
+    private int[] onTheWay(Layer l, Layer nextLayer) {
+        DirectedCandidate own = l.decidedState();
+        int ownDirected = RouteLeg.directed(own.segment(), own.wayOrder());
+        DirectedCandidate next = nextLayer == null ? null : nextLayer.decidedOrBest();
+        if (next == null || next.segment() == own.segment()) {
+            return new int[] {ownDirected};
+        }
+        // the drive on is known only once the next fix is decided: online, its best state may still change
+        int[] path = nextLayer.decided < 0 ? null
+                : legs.pathBetween(own.segment(), own.wayOrder(), own.t(), l.fix, next, nextLayer.fix);
+        int n = path == null ? 0 : path.length;
+        int[] way = new int[n + 2];
+        way[0] = ownDirected;
+        if (n > 0) {
+            System.arraycopy(path, 0, way, 1, n);
+        }
+        way[n + 1] = RouteLeg.directed(next.segment(), next.wayOrder());
+        return way;
+    }
+
+    /** The state of a fix on a segment the drive passes through, in its direction of travel. */
+    private static DirectedCandidate through(GpsFix fix, RoadEdge e, boolean wayOrder) {
+        LocalFrame f = LocalFrame.at(fix.latDeg(), fix.lonDeg());
+        double t = Planar.projectionFraction(0, 0, f.x(e.first().lonDeg()), f.y(e.first().latDeg()),
+                f.x(e.second().lonDeg()), f.y(e.second().latDeg()));
+        return new DirectedCandidate(e.index(), wayOrder, wayOrder ? t : 1 - t,
+                RoadNetwork.distanceM(f, fix.latDeg(), fix.lonDeg(), e), Double.NaN);
     }
 
     private RoadEdge edge(DirectedCandidate s) {

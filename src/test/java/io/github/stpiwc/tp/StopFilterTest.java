@@ -1,6 +1,7 @@
 package io.github.stpiwc.tp;
 
 import static io.github.stpiwc.Plane.fix;
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -29,13 +30,27 @@ class StopFilterTest {
     }
 
     @Test
-    void aFollowerTakesTheNextSegmentOnlyWhenItLiesNearerToIt() {
+    void aFollowerTakesTheSegmentOnTheWayNearestToIt() {
+        RoadNetwork n = new Plane().node(1, 0, 0).node(2, 100, 0).node(3, 100, 100).node(4, 200, 100)
+                .way(1, Oneway.NO, 1, 2).way(2, Oneway.NO, 2, 3).way(3, Oneway.NO, 3, 4).network();
+        RoadEdge east = n.edges().get(0);
+        RoadEdge north = n.edges().get(1);
+        RoadEdge onEast = n.edges().get(2);
+        RoadEdge[] way = {east, north, onEast};
+        assertEquals(1, StopFilter.nearest(fix(0, 0, 99, 20, 0), way)); // 1 m from north, 20 m from east
+        assertEquals(0, StopFilter.nearest(fix(0, 0, 80, 1, 0), way));
+        assertEquals(2, StopFilter.nearest(fix(0, 0, 150, 99, 0), way));
+        assertEquals(0, StopFilter.nearest(fix(0, 0, 99, 20, 0), new RoadEdge[] {east}));
+    }
+
+    @Test
+    void aFollowerEquallyNearTwoSegmentsStaysOnItsLeaders() {
         RoadNetwork n = new Plane().node(1, 0, 0).node(2, 100, 0).node(3, 100, 100)
                 .way(1, Oneway.NO, 1, 2).way(2, Oneway.NO, 2, 3).network();
         RoadEdge east = n.edges().get(0);
         RoadEdge north = n.edges().get(1);
-        assertTrue(StopFilter.takesNext(fix(0, 0, 99, 20, 0), east, north)); // 1 m from north, 20 m from east
-        assertFalse(StopFilter.takesNext(fix(0, 0, 80, 1, 0), east, north));
-        assertFalse(StopFilter.takesNext(fix(0, 0, 99, 20, 0), east, null));
+        // on node 2, which both segments end at
+        assertEquals(0, StopFilter.nearest(fix(0, 0, 100, 0, 0), new RoadEdge[] {east, north}));
+        assertEquals(0, StopFilter.nearest(fix(0, 0, 100, 0, 0), new RoadEdge[] {north, east}));
     }
 }

@@ -115,6 +115,26 @@ class TopologyMatcherTest {
     }
 
     @Test
+    void aFollowerBesideASegmentTheDriveCrossesIsMatchedToIt() {
+        // east along y = 0: way 1 to x = 0, the 8 m way 2, way 3 on; the fix at x = 2.5 stays within
+        // the minimum move of the one at x = -3, and lies 0.5 m from way 2, which the drive from the
+        // leader's road (way 1) to the next fix's (way 3) enters on the way
+        RoadNetwork n = new Plane().node(1, -300, 0).node(2, 0, 0).node(3, 8, 0).node(4, 300, 0)
+                .way(1, Oneway.NO, 1, 2).way(2, Oneway.NO, 2, 3).way(3, Oneway.NO, 3, 4).network();
+        double[] x = {-100, -90, -80, -70, -60, -50, -40, -30, -20, -10, -3, 2.5, 20, 30, 40, 50};
+        TopologyMatcher m = matcher(n, TpParameters.FULL_LAG);
+        List<MatchedPoint> out = new ArrayList<>();
+        for (int i = 0; i < x.length; i++) {
+            out.addAll(m.update(fix(i, i, x[i], 0.5, 10)));
+        }
+        out.addAll(m.finish());
+        assertEquals(x.length, out.size());
+        assertEquals(1, out.get(10).segment().wayId(), "the leader");
+        assertEquals(2, out.get(11).segment().wayId(), "its follower");
+        assertEquals(3, out.get(12).segment().wayId(), "the next fix");
+    }
+
+    @Test
     void parkedCarStaysOnOneRoad() {
         // 60 fixes jittering by a metre around a point 4 m from the main road and 8 m from the other
         TopologyMatcher m = matcher(parallelRoads(), 2);
