@@ -117,6 +117,9 @@ public final class MatchParameters {
                     + "that came --tp-sparse-gap or more after the fix before it"),
             shown("tp-sparse-gap", "S", Group.TP, "s", "tp.sparseGapS", "TP: the time gap from which a fix is weighed "
                     + "with --tp-sparse-sigma"),
+            shown("tp-turn-cost", "M", Group.TP, "m", "tp.turnCostM", "TP: F of the route length charged for a turn "
+                    + "by an angle d at a junction, F(e^-(180 - d)/45 - e^-4) (d in degrees; Valhalla's map matching "
+                    + "for cars: F = 200); 0 prices no turn and is faster"),
             told("speed-unit", "mps|kmh", Group.TRIP, "speedUnit", "Unit of the speed column of a plain CSV trip: mps "
                     + "(m/s, default) or kmh (km/h)"),
             told("time-unit", "auto|s|ms|us|ns", Group.TRIP, "epochUnit", "Unit of epoch timestamps: auto (told by "

@@ -11,8 +11,9 @@ import java.util.Arrays;
  * router on that thread from search to search, so that a search costs only what it settles and a
  * router a few hundred bytes whatever the map. What a search found is read before the thread's next
  * search (a matcher reads its router within one update). On a network without turn restrictions the
- * search settles nodes; with them it settles arcs (edge-based), so that a turn from an arc onto the
- * next is checked against the restrictions at the node they share. Not thread-safe: one router per
+ * search settles nodes; with them, or with turns priced by their angle, it settles arcs (edge-based),
+ * so that a turn from an arc onto the next is checked against the restrictions, and priced, at the
+ * node they share. Not thread-safe: one router per
  * matcher.
  */
 final class RoadRouter {
@@ -32,34 +33,42 @@ final class RoadRouter {
     private int heapSize;
     /** The length charged for a U-turn at a node: leaving it by the segment it was entered by [m]. */
     private final double uTurnM;
+    /** F of the cost of a turn at a junction ({@link TpProbabilities#turnCostM}); 0: none [m]. */
+    private final double turnCostM;
 
     /** Slots of its own, for every search (tests of a layout); null: its thread's. */
     private final SearchSlots own;
 
-    /** A router that charges nothing for a U-turn at a node. */
+    /** A router that charges nothing for a U-turn at a node, nor for a turn. */
     RoadRouter(RoutingGraph graph) {
-        this(graph, 0);
+        this(graph, 0, 0);
     }
 
     /**
-     * @param uTurnM the length charged for a U-turn at a node, at the search's source as at a
-     *               target entered back along the segment the drive arrived by [m]
+     * @param uTurnM    the length charged for a U-turn at a node, at the search's source as at a
+     *                  target entered back along the segment the drive arrived by [m]
+     * @param turnCostM F of the cost of any other turn at a junction ({@link TpProbabilities#turnCostM});
+     *                  0: none, and the search settles nodes unless turns are restricted [m]
      */
-    RoadRouter(RoutingGraph graph, double uTurnM) {
-        this(graph, uTurnM, null);
+    RoadRouter(RoutingGraph graph, double uTurnM, double turnCostM) {
+        this(graph, uTurnM, turnCostM, null);
     }
 
     /** A router whose every search uses the slots given, rather than its thread's. */
     RoadRouter(RoutingGraph graph, SearchSlots own) {
-        this(graph, 0, own);
+        this(graph, 0, 0, own);
     }
 
-    private RoadRouter(RoutingGraph graph, double uTurnM, SearchSlots own) {
+    private RoadRouter(RoutingGraph graph, double uTurnM, double turnCostM, SearchSlots own) {
         this.graph = graph;
         this.turns = graph.turns();
-        this.edgeBased = !turns.isEmpty();
+        this.edgeBased = !turns.isEmpty() || turnCostM > 0;
         this.uTurnM = uTurnM;
+        this.turnCostM = turnCostM;
         this.own = own;
+        if (turnCostM > 0) {
+            graph.prepareTurnCosts();
+        }
     }
 
     /** The graph it searches. */
@@ -73,7 +82,7 @@ final class RoadRouter {
      * source); afterwards {@link #distanceToEnter} and {@link #pathToEnter} answer.
      */
     void searchFrom(int from, int arrivedOn, double boundM) {
-        slots = own != null ? own : SearchSlots.ofThread(graph);
+        slots = own != null ? own : SearchSlots.ofThread(graph, edgeBased);
         slots.clear();
         heapSize = 0;
         source = from;
@@ -98,10 +107,10 @@ final class RoadRouter {
             return slots.arc[s] >= 0 ? slots.dist[s] + uTurnInto(slots.arc[s], segment) : slots.dist[s];
         }
         if (node == source && turns.allows(arrivedBy, node, segment)) {
-            return arrivedBy == segment ? uTurnM : 0;
+            return turnM(arrivedBy, node, segment);
         }
         int s = bestArcInto(node, segment);
-        return s < 0 ? Double.POSITIVE_INFINITY : slots.dist[s] + uTurnInto(slots.key[s], segment);
+        return s < 0 ? Double.POSITIVE_INFINITY : slots.dist[s] + turnM(graph.arcSegment(slots.key[s]) >>> 1, node, segment);
     }
 
     /**
@@ -131,7 +140,7 @@ final class RoadRouter {
             int a = graph.inArc(i);
             int s = slots.slotOf(a);
             if (s >= 0 && turns.allows(graph.arcSegment(a) >>> 1, node, segment)) {
-                double m = slots.dist[s] + uTurnInto(a, segment);
+                double m = slots.dist[s] + turnM(graph.arcSegment(a) >>> 1, node, segment);
                 if (best < 0 || m < bestM) {
                     best = s;
                     bestM = m;
@@ -149,10 +158,25 @@ final class RoadRouter {
         return graph.arcSegment(arc) >>> 1 == segment ? uTurnM : 0;
     }
 
+    /**
+     * What turning at a node from segment {@code from} onto segment {@code to} adds [m]: {@link #uTurnM}
+     * back along the same segment; at a junction, with turns priced, the cost of the turn's angle;
+     * else 0 (from no segment: -1).
+     */
+    private double turnM(int from, int node, int to) {
+        if (from == to) {
+            return uTurnM;
+        }
+        if (turnCostM == 0 || from < 0 || !graph.junction(node)) {
+            return 0;
+        }
+        return TpProbabilities.turnCostM(turnCostM, graph.turnRad(from, node, to));
+    }
+
     /** The edge-based search: arcs settled by distance, each turn checked at the node it is made. */
     private void searchArcs(double boundM) {
         for (int b = graph.firstArc(source), end = graph.firstArc(source + 1); b < end; b++) {
-            double len = graph.arcLengthM(b) + uTurnInto(b, arrivedBy);
+            double len = graph.arcLengthM(b) + turnM(arrivedBy, source, graph.arcSegment(b) >>> 1);
             if (len <= boundM && turns.allows(arrivedBy, source, graph.arcSegment(b) >>> 1)) {
                 int s = slots.slotFor(b);
                 set(s, len, b, -1);
@@ -169,7 +193,7 @@ final class RoadRouter {
             int v = graph.arcTarget(a);
             int from = graph.arcSegment(a) >>> 1;
             for (int b = graph.firstArc(v), end = graph.firstArc(v + 1); b < end; b++) {
-                double nd = d + graph.arcLengthM(b) + uTurnInto(b, from);
+                double nd = d + graph.arcLengthM(b) + turnM(from, v, graph.arcSegment(b) >>> 1);
                 if (nd > boundM) {
                     continue;
                 }

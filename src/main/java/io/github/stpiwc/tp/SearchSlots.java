@@ -21,18 +21,20 @@ final class SearchSlots {
     /** The slots of this thread, for the network searched last. */
     private static final ThreadLocal<ThreadSlots> THREAD = new ThreadLocal<>();
 
-    private record ThreadSlots(WeakReference<RoutingGraph> graph, SearchSlots slots) {
+    private record ThreadSlots(WeakReference<RoutingGraph> graph, SearchSlots slots, int keys) {
     }
 
     /**
-     * This thread's slots for a graph: for its arcs where it has turn restrictions (the edge-based
-     * search), else for its nodes.
+     * This thread's slots for a graph: for its arcs for the edge-based search (turns restricted or
+     * priced), else for its nodes; the same set for both where it holds keys enough.
      */
-    static SearchSlots ofThread(RoutingGraph graph) {
+    static SearchSlots ofThread(RoutingGraph graph, boolean edgeBased) {
         ThreadSlots t = THREAD.get();
-        if (t == null || t.graph().get() != graph) {
-            t = new ThreadSlots(new WeakReference<>(graph),
-                    new SearchSlots(graph.turns().isEmpty() ? graph.nodes() : graph.arcs()));
+        int keys = edgeBased ? graph.arcs() : graph.nodes();
+        boolean same = t != null && t.graph().get() == graph;
+        if (!same || t.keys() < keys) {
+            int n = same ? Math.max(keys, t.keys()) : keys;
+            t = new ThreadSlots(new WeakReference<>(graph), new SearchSlots(n), n);
             THREAD.set(t);
         }
         return t.slots();

@@ -77,7 +77,7 @@ public final class TopologyMatcher implements Matcher {
         this.network = network;
         this.p = tp;
         this.stp = stp;
-        this.router = new RoadRouter(network.routingGraph(), tp.nodeUTurnM());
+        this.router = new RoadRouter(network.routingGraph(), tp.nodeUTurnM(), tp.turnCostM());
         this.search = new CandidateSearch(network, tp, stp);
         this.probabilities = new TpProbabilities(tp);
         this.stops = new StopFilter(tp);

@@ -11,6 +11,9 @@ public final class TpProbabilities {
     /** A fix that moved less than this from the previous one gives its heading proportionally less weight [m]. */
     public static final double HEADING_FULL_WEIGHT_M = 5;
 
+    /** e^(−4): the turn cost's exponential straight on. */
+    private static final double STRAIGHT_ON = Math.exp(-4);
+
     private final double sigmaM;
     private final double sparseSigmaM;
     private final double sparseGapS;
@@ -89,5 +92,17 @@ public final class TpProbabilities {
     public double reachableM(double semiMajorM, double gapS, double straightM) {
         double driven = gapS > 0 ? Math.min(maxSpeedMps * gapS, detourFactor * straightM) : 0;
         return 2 * radiusM + Math.max(2 * semiMajorM, driven);
+    }
+
+    /**
+     * The cost of turning by δ at a junction: F·(e^(−(π − δ)/(π/4)) − e^(−4)) of route, Valhalla's
+     * map-matching turn cost less its value straight on, so that going straight through a junction
+     * costs nothing: 0 straight on, 0.03·F at 45°, 0.12·F at a right angle, 0.98·F back the way it came [m].
+     *
+     * @param factorM F [m]
+     * @param turnRad δ, the angle turned by from straight on [rad, 0 .. π]
+     */
+    public static double turnCostM(double factorM, double turnRad) {
+        return factorM * (Math.exp(-(Math.PI - turnRad) / (Math.PI / 4)) - STRAIGHT_ON);
     }
 }

@@ -94,7 +94,7 @@ class RoadRouterTest {
         for (int v = 0; v < g.nodes(); v++) {
             assertEquals(fromZero[v], a.distanceM(v), "node " + v);
         }
-        assertSame(SearchSlots.ofThread(g), SearchSlots.ofThread(g), "one set of slots a thread");
+        assertSame(SearchSlots.ofThread(g, false), SearchSlots.ofThread(g, false), "one set of slots a thread");
     }
 
     private static void wholeMapThenNothing(RoutingGraph g, RoadRouter r) {
@@ -121,7 +121,7 @@ class RoadRouterTest {
         RoadNetwork n = MapMatching.loadNetwork(Fixtures.SAMPLE_OSM, RoadProfile.CAR).network();
         RoutingGraph g = n.routingGraph();
         RoadRouter free = new RoadRouter(g);
-        RoadRouter priced = new RoadRouter(g, 25);
+        RoadRouter priced = new RoadRouter(g, 25, 0);
         int dearer = 0;
         for (int k = 0; k < 40; k++) {
             RoadEdge arrivedOn = n.edges().get((int) ((long) k * 7919 % n.edges().size()));
@@ -144,6 +144,81 @@ class RoadRouterTest {
             }
         }
         assertTrue(dearer > 0, "some drives turn back at a node");
+    }
+
+    /**
+     * A junction J at the origin: a road from the west W (100 m) on to the east E (100 m), a side road
+     * to the north N (100 m), and beyond E and N one more segment each, so E and N are no junctions.
+     */
+    private static RoadNetwork junctionAtTheOrigin() {
+        return new io.github.stpiwc.Plane().node(1, -100, 0).node(2, 0, 0).node(3, 100, 0).node(4, 0, 100)
+                .node(5, 200, 0).node(6, 0, 200)
+                .way(1, io.github.stpiwc.network.Oneway.NO, 1, 2, 3, 5)
+                .way(2, io.github.stpiwc.network.Oneway.NO, 2, 4, 6).network();
+    }
+
+    private static RoadEdge segment(RoadNetwork n, long a, long b) {
+        for (RoadEdge e : n.edges()) {
+            if ((e.first().osmId() == a && e.second().osmId() == b) || (e.first().osmId() == b && e.second().osmId() == a)) {
+                return e;
+            }
+        }
+        throw new AssertionError("no segment " + a + "-" + b);
+    }
+
+    private static int node(RoadNetwork n, long id) {
+        return n.nodes().stream().filter(v -> v.osmId() == id).findFirst().orElseThrow().index();
+    }
+
+    @Test
+    void aTurnAtAJunctionCostsItsAngleAndStraightOnOrOffAJunctionNothing() {
+        RoadNetwork n = junctionAtTheOrigin();
+        RoutingGraph g = n.routingGraph();
+        int w = node(n, 1);
+        int j = node(n, 2);
+        int e = node(n, 3);
+        int north = node(n, 4);
+        double rightAngle = TpProbabilities.turnCostM(200, Math.PI / 2); // 23.4 m
+        RoadRouter r = new RoadRouter(g, 10, 200);
+        // at J, arrived from the west: on east straight, north by a right angle, back west by a U-turn
+        r.searchFrom(j, segment(n, 1, 2).index(), 1000);
+        assertEquals(0, r.distanceToEnter(j, segment(n, 2, 3).index()), 1e-9);
+        assertEquals(rightAngle, r.distanceToEnter(j, segment(n, 2, 4).index()), 1e-4); // bearings are floats
+        assertEquals(10, r.distanceToEnter(j, segment(n, 1, 2).index()), 1e-9, "the node U-turn's price");
+        assertEquals(100, r.distanceToEnter(e, segment(n, 3, 5).index()), 1e-6, "E is no junction");
+        assertEquals(100 + rightAngle, r.distanceToEnter(north, segment(n, 4, 6).index()), 1e-4);
+        // from W: the turn at J priced inside the search, and the path the same
+        r.searchFrom(w, -1, 1000);
+        assertEquals(200 + rightAngle, r.distanceToEnter(north, segment(n, 4, 6).index()), 1e-4);
+        assertEquals(200, r.distanceToEnter(e, segment(n, 3, 5).index()), 1e-6);
+        assertEquals(2, r.pathToEnter(north, segment(n, 4, 6).index()).length);
+        // without a turn cost the same drive costs its length
+        RoadRouter free = new RoadRouter(g, 10, 0);
+        free.searchFrom(w, -1, 1000);
+        assertEquals(200, free.distanceToEnter(north, segment(n, 4, 6).index()), 1e-6);
+    }
+
+    @Test
+    void aTurnCostMakesTheStraighterOfTwoDrivesTheShorter() {
+        // from W to X (301, 0) through junctions J (0, 0) and K (300, 0): bending gently by (150, 60),
+        // 323.1 m, or 10 m to the south and back, 320 m with a right angle at J and another at K
+        RoadNetwork n = new io.github.stpiwc.Plane().node(1, -100, 0).node(2, 0, 0).node(8, 150, 60)
+                .node(3, 300, 0).node(7, 301, 0).node(6, 400, 0).node(4, 0, -10).node(5, 300, -10)
+                .way(1, io.github.stpiwc.network.Oneway.NO, 1, 2, 8, 3, 7, 6)
+                .way(2, io.github.stpiwc.network.Oneway.NO, 2, 4, 5, 3).network();
+        RoutingGraph g = n.routingGraph();
+        int w = node(n, 1);
+        int x = node(n, 7);
+        int out = segment(n, 7, 6).index();
+        RoadRouter free = new RoadRouter(g, 10, 0);
+        free.searchFrom(w, -1, 2000);
+        assertEquals(5, free.pathToEnter(x, out).length, "by the south: W-J, J-4, 4-5, 5-K, K-X");
+        assertEquals(100 + 320 + 1, free.distanceToEnter(x, out), 0.01); // lengths on the sphere
+        RoadRouter priced = new RoadRouter(g, 10, 200);
+        priced.searchFrom(w, -1, 2000);
+        assertEquals(4, priced.pathToEnter(x, out).length, "by the bend: W-J, J-8, 8-K, K-X");
+        double bend = TpProbabilities.turnCostM(200, Math.atan2(60, 150)); // 2.3 m, at J and at K
+        assertEquals(100 + 2 * Math.hypot(150, 60) + 1 + 2 * bend, priced.distanceToEnter(x, out), 0.01);
     }
 
     /** From nodes spread over the map, each arriving on one of its segments: distances and paths. */

@@ -1,6 +1,7 @@
 package io.github.stpiwc.tp;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
@@ -70,5 +71,21 @@ class TpProbabilitiesTest {
         assertEquals(2 * 80 + 2400, sparse.reachableM(300, 60, 1000), 1e-12);
         // an hour parked, 20 m apart: min(144,000, 60) = 60 m, less than 2L = 600 m
         assertEquals(2 * 80 + 600, sparse.reachableM(300, 3600, 20), 1e-12);
+    }
+
+    @Test
+    void aTurnCostsNothingStraightOnAndMostBackTheWayItCame() {
+        double f = 200;
+        assertEquals(0, TpProbabilities.turnCostM(f, 0), 1e-12);
+        assertEquals(200 * (Math.exp(-3) - Math.exp(-4)), TpProbabilities.turnCostM(f, Math.PI / 4), 1e-9); // 6.3 m
+        assertEquals(200 * (Math.exp(-2) - Math.exp(-4)), TpProbabilities.turnCostM(f, Math.PI / 2), 1e-9); // 23.4 m
+        assertEquals(200 * (1 - Math.exp(-4)), TpProbabilities.turnCostM(f, Math.PI), 1e-9); // 196.3 m
+        assertEquals(0, TpProbabilities.turnCostM(0, Math.PI / 2), 0);
+        double before = -1;
+        for (int deg = 0; deg <= 180; deg += 5) {
+            double c = TpProbabilities.turnCostM(f, Math.toRadians(deg));
+            assertTrue(c > before, deg + "°: the sharper the dearer");
+            before = c;
+        }
     }
 }
