@@ -120,6 +120,9 @@ public final class MatchParameters {
             shown("tp-turn-cost", "M", Group.TP, "m", "tp.turnCostM", "TP: F of the route length charged for a turn "
                     + "by an angle d at a junction, F(e^-(180 - d)/45 - e^-4) (d in degrees; Valhalla's map matching "
                     + "for cars: F = 200); 0 prices no turn and is faster"),
+            shown("tp-max-wait", "S", Group.TP, "s", "tp.maxWaitS", "TP online: the longest a fix waits for its lag; "
+                    + "while the vehicle stands its fixes bring no observation, so the last one used is decided this "
+                    + "long after it and those that follow are given out as they come (Infinity: until it moves)"),
             told("speed-unit", "mps|kmh", Group.TRIP, "speedUnit", "Unit of the speed column of a plain CSV trip: mps "
                     + "(m/s, default) or kmh (km/h)"),
             told("time-unit", "auto|s|ms|us|ns", Group.TRIP, "epochUnit", "Unit of epoch timestamps: auto (told by "

@@ -33,7 +33,9 @@ import java.util.List;
  *   <li>decoding ({@link LagViterbi}): online (lag 0-2) a point is decided when {@code lag} more
  *       points have arrived, from the best path at that moment; offline from the best path over the
  *       whole trip;</li>
- *   <li>stops ({@link StopFilter}): a fix that stays near the last one used shares its match.</li>
+ *   <li>stops ({@link StopFilter}): a fix that stays near the last one used shares its match;
+ *       online, one that comes {@link TpParameters#maxWaitS()} after it has the waiting points
+ *       decided on what has arrived, so a standing vehicle's points are not held back.</li>
  * </ul>
  * A point that no candidate of the previous one can reach restarts the path (counted by
  * {@link #restarts()}): what is reachable grows with the time gap, as far as the vehicle can drive in
@@ -107,6 +109,11 @@ public final class TopologyMatcher implements Matcher {
                 return List.of(point(leader, leader, leader.decidedState(), fix, false, fix));
             }
             decoder.replaceNewest(leader.withFollower(new Layer.Follower(fix, index)));
+            if (!p.offline() && leader.fix.secondsTo(fix) >= p.maxWaitS()) {
+                // standing still since: no lag will fill, so the leader is decided on what has arrived
+                decoder.decideBack(leader.index);
+                return release(leader.index);
+            }
             return List.of();
         }
         heading.update(previousFix, fix);

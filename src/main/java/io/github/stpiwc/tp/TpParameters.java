@@ -37,11 +37,15 @@ import java.io.Serializable;
  *                          of route ({@link TpProbabilities#turnCostM}; Valhalla's map matching prices
  *                          turns so, its F the turn penalty factor, 200 for cars); 0: turns cost nothing
  *                          and the search settles nodes, which is faster [m]
+ * @param maxWaitS          online, the longest a fix waits for its lag to fill: while the vehicle stands
+ *                          its fixes follow the last one used and bring no observation, so that one is
+ *                          decided on what has arrived this long after it, and the fixes that follow it
+ *                          are given out as they come; infinite: it waits until the vehicle moves [s]
  */
 public record TpParameters(int lag, double radiusM, double sigmaM, double headingWeight, double betaM,
                            double uTurnPenaltyM, double maxSpeedMps, double detourFactor,
                            double minMoveM, double nodeUTurnM, double backStepM, double sparseSigmaM,
-                           double sparseGapS, double turnCostM) implements Serializable {
+                           double sparseGapS, double turnCostM, double maxWaitS) implements Serializable {
 
     /** The lag of offline matching: the best path over the whole trip. */
     public static final int FULL_LAG = Integer.MAX_VALUE;
@@ -64,8 +68,9 @@ public record TpParameters(int lag, double radiusM, double sigmaM, double headin
             throw new IllegalArgumentException("nodeUTurnM and backStepM must be >= 0, sparseSigmaM and sparseGapS > 0, "
                     + "got " + nodeUTurnM + ", " + backStepM + ", " + sparseSigmaM + " and " + sparseGapS);
         }
-        if (!(turnCostM >= 0) || Double.isInfinite(turnCostM)) {
-            throw new IllegalArgumentException("turnCostM must be >= 0 and finite, got " + turnCostM);
+        if (!(turnCostM >= 0) || Double.isInfinite(turnCostM) || !(maxWaitS > 0)) {
+            throw new IllegalArgumentException("turnCostM must be >= 0 and finite, maxWaitS > 0, got " + turnCostM
+                    + " and " + maxWaitS);
         }
         if (!(maxSpeedMps > 0) || Double.isInfinite(maxSpeedMps) || !(detourFactor >= 1) || Double.isInfinite(detourFactor)) {
             throw new IllegalArgumentException("maxSpeedMps must be > 0 and detourFactor >= 1, both finite, got "
@@ -75,31 +80,37 @@ public record TpParameters(int lag, double radiusM, double sigmaM, double headin
 
     /** Online with a lag of 2 points, and the measured defaults. */
     public static TpParameters defaults() {
-        return new TpParameters(2, 80, 8, 2, 5, 50, 40, 3, 6, 10, 15, 6, 30, 0);
+        return new TpParameters(2, 80, 8, 2, 5, 50, 40, 3, 6, 10, 15, 6, 30, 0, 600);
     }
 
     /** The same with another lag. */
     public TpParameters withLag(int newLag) {
         return new TpParameters(newLag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, maxSpeedMps,
-                detourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, turnCostM);
+                detourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, turnCostM, maxWaitS);
     }
 
     /** The same with another speed bound [m/s] and detour factor [1]. */
     public TpParameters withReach(double newMaxSpeedMps, double newDetourFactor) {
         return new TpParameters(lag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, newMaxSpeedMps,
-                newDetourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, turnCostM);
+                newDetourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, turnCostM, maxWaitS);
     }
 
     /** The same with another turn model: U-turns at a node and inside a segment [m], and the back-step tolerance [m]. */
     public TpParameters withTurns(double newNodeUTurnM, double newUTurnPenaltyM, double newBackStepM) {
         return new TpParameters(lag, radiusM, sigmaM, headingWeight, betaM, newUTurnPenaltyM, maxSpeedMps,
-                detourFactor, minMoveM, newNodeUTurnM, newBackStepM, sparseSigmaM, sparseGapS, turnCostM);
+                detourFactor, minMoveM, newNodeUTurnM, newBackStepM, sparseSigmaM, sparseGapS, turnCostM, maxWaitS);
     }
 
     /** The same with another F of the turn cost at a junction [m]. */
     public TpParameters withTurnCost(double newTurnCostM) {
         return new TpParameters(lag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, maxSpeedMps,
-                detourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, newTurnCostM);
+                detourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, newTurnCostM, maxWaitS);
+    }
+
+    /** The same with another longest wait online [s]. */
+    public TpParameters withMaxWait(double newMaxWaitS) {
+        return new TpParameters(lag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, maxSpeedMps,
+                detourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, turnCostM, newMaxWaitS);
     }
 
     /** Whether matches wait for the whole trip. */

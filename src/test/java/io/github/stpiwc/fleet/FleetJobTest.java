@@ -87,7 +87,7 @@ class FleetJobTest {
         asked = asked.withTp(new TpParameters(1, 6, 2, asked.tp().headingWeight(), asked.tp().betaM(),
                 asked.tp().uTurnPenaltyM(), asked.tp().maxSpeedMps(), asked.tp().detourFactor(), asked.tp().minMoveM(),
                 asked.tp().nodeUTurnM(), asked.tp().backStepM(), asked.tp().sparseSigmaM(), asked.tp().sparseGapS(),
-                asked.tp().turnCostM()));
+                asked.tp().turnCostM(), asked.tp().maxWaitS()));
         assertEquals(asked, o.matching());
         FleetRuns.run(o, s -> s, s -> { });
         Map<String, List<String>> expected = FleetRuns.reference(FleetRuns.fleetLines(),

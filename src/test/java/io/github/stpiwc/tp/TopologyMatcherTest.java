@@ -134,6 +134,35 @@ class TopologyMatcherTest {
         assertEquals(3, out.get(12).segment().wayId(), "the next fix");
     }
 
+    /** Points given out while a car drives 10 fixes and then stands {@code standS} seconds, fix by fix. */
+    private static List<Integer> givenOutWhileStanding(TpParameters tp, int standS) {
+        TopologyMatcher m = new TopologyMatcher(parallelRoads(), tp, StpParameters.defaults());
+        for (int i = 0; i < 10; i++) {
+            m.update(fix(i, i, -200 + 10 * i, 1, 10));
+        }
+        List<Integer> out = new ArrayList<>();
+        for (int i = 10; i < 10 + standS; i++) {
+            // standing at (-110, 1), the fixes jittering by half a metre
+            out.add(m.update(fix(i, i, -110 + 0.5 * (i % 2), 1, 0)).size());
+        }
+        return out;
+    }
+
+    @Test
+    void aStandingVehiclesPointsAreGivenOutOnceTheLongestWaitHasPassed() {
+        TpParameters tp = TpParameters.defaults();
+        List<Integer> out = givenOutWhileStanding(tp, 700);
+        // fix 9, at (-110, 1), is the last one used: points 8 and 9 and the fixes that follow 9 wait until
+        // 600 s after it (fix 609), then come out together, and each standing fix after at once
+        assertEquals(0, out.subList(0, 599).stream().mapToInt(Integer::intValue).sum(), "before the wait");
+        assertEquals(2 + 600, out.get(599), "at 600 s: points 8 and 9 and fixes 10 to 609");
+        for (int k = 600; k < out.size(); k++) {
+            assertEquals(1, out.get(k), "then each standing fix at once: " + k);
+        }
+        List<Integer> forever = givenOutWhileStanding(tp.withMaxWait(Double.POSITIVE_INFINITY), 700);
+        assertEquals(0, forever.stream().mapToInt(Integer::intValue).sum(), "without a longest wait, until it moves");
+    }
+
     @Test
     void parkedCarStaysOnOneRoad() {
         // 60 fixes jittering by a metre around a point 4 m from the main road and 8 m from the other
