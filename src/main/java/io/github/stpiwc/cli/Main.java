@@ -3,6 +3,7 @@ package io.github.stpiwc.cli;
 import io.github.stpiwc.Activity;
 import io.github.stpiwc.InputException;
 import io.github.stpiwc.api.TripTooShortException;
+import io.github.stpiwc.flags.Remedies;
 import io.github.stpiwc.flags.UsageErrors;
 import io.github.stpiwc.flags.VersionText;
 import io.github.stpiwc.gpx.OutputException;
@@ -96,18 +97,7 @@ public final class Main implements Runnable {
 
     private static String oneLine(Exception e) {
         if (e instanceof InputException ie) {
-            return ie.messageWithRemedy(switch (ie.remedy()) {
-                case NONE -> "";
-                case SKIP_BAD_ROWS -> " (or use --skip-bad-rows)";
-                case PROFILE_ALL -> " (try --profile all)";
-                case NAME_COLUMNS -> " (or name it with --lat-column, --lon-column)";
-                case MAP_BYTES -> " (or raise it with --max-map-bytes)";
-                case MAP_NODES -> " (or raise it with --max-map-nodes)";
-                case MAP_WAYS -> " (or raise it with --max-map-ways)";
-                case MAP_RELATIONS -> " (or raise it with --max-map-relations)";
-                case MAP_STRINGS -> " (or raise it with --max-map-strings)";
-                case MAP_INFLATION -> " (or raise it with --max-map-inflation)";
-            });
+            return ie.messageWithRemedy(Remedies.inFlags(ie.remedy()));
         }
         if (e instanceof OutputException || e instanceof TripTooShortException) {
             return String.valueOf(e.getMessage()).replace('\n', ' ');

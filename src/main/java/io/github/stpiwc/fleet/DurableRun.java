@@ -97,6 +97,11 @@ final class DurableRun {
         conf.set(CheckpointingOptions.INCREMENTAL_CHECKPOINTS, backend == StateBackendKind.ROCKSDB);
     }
 
+    /** The run stopped before its job began: the folder is left as it was found ({@link RunFolder#abandon}). */
+    void abandon() throws IOException {
+        folder.abandon();
+    }
+
     /** Marks the run finished: its in-progress leftovers and checkpoints removed, the folder refused to a new run. */
     void finished() throws IOException {
         folder.finish(options, command);

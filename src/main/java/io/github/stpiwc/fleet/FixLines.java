@@ -1,6 +1,7 @@
 package io.github.stpiwc.fleet;
 
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.flags.Remedies;
 import io.github.stpiwc.trajectory.CsvRows;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.TripOptions;
@@ -45,8 +46,8 @@ final class FixLines {
 
     /** The one line an unreadable header gives, its remedy in the launcher's flags. */
     static String told(InputException e) {
-        return e.messageWithRemedy(e.remedy() == InputException.Remedy.NAME_COLUMNS
-                ? " (or name it with --lat-column, --lon-column)" : "");
+        // the fleet has no --skip-bad-rows: a stream always goes past a bad line
+        return e.messageWithRemedy(e.remedy() == InputException.Remedy.SKIP_BAD_ROWS ? "" : Remedies.inFlags(e.remedy()));
     }
 
     /** How the columns were read, as {@code match} says it. */

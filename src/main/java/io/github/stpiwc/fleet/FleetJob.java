@@ -87,7 +87,7 @@ public final class FleetJob {
                 .setParallelism(inputs.getParallelism());
         SingleOutputStreamOperator<MatchRow> matched = fixes
                 .keyBy(FleetFix::vehicleId, Types.STRING)
-                .process(new VehicleMatcher(o.osm(), o.profile(), o.strategy(), o.matching(), o.idleMs()))
+                .process(new VehicleMatcher(o.osm(), o.profile(), o.budgets(), o.strategy(), o.matching(), o.idleMs()))
                 .name("match " + o.strategy().code()).uid("match");
         DataStream<MatchRow> rows = tap.apply(matched);
         DataStream<FleetFix> late = matched.getSideOutput(VehicleMatcher.LATE);

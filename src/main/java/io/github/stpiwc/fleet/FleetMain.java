@@ -6,6 +6,7 @@ import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.api.MatchParameter.Group;
 import io.github.stpiwc.api.MatchParameters;
 import io.github.stpiwc.flags.ParameterFlags;
+import io.github.stpiwc.osm.LoadOptions;
 import io.github.stpiwc.flags.UsageErrors;
 import io.github.stpiwc.flags.VersionText;
 import io.github.stpiwc.matching.Strategy;
@@ -122,6 +123,7 @@ public final class FleetMain implements Callable<Integer> {
         public CommandSpec transform(CommandSpec command) {
             Set<Group> groups = EnumSet.copyOf(MatchParameters.matching());
             groups.add(Group.TRIP);
+            groups.add(Group.MAP);
             ParameterFlags.addTo(command, groups);
             command.remove(command.findOption("--skip-bad-rows"));
             return command;
@@ -179,6 +181,13 @@ public final class FleetMain implements Callable<Integer> {
         if (embedded) {
             Integer bad = checkLocally(o);
             if (bad != null) {
+                if (durable != null) {
+                    try {
+                        durable.abandon();
+                    } catch (IOException e) {
+                        return fail(4, o.out() + ": output folder not writable (" + e.getMessage() + ")");
+                    }
+                }
                 return bad;
             }
         }
@@ -226,6 +235,7 @@ public final class FleetMain implements Callable<Integer> {
      */
     FleetOptions options() {
         MatchOptions matching = ParameterFlags.matchOptions(spec);
+        LoadOptions budgets = ParameterFlags.loadOptions(spec);
         TripOptions trip = ParameterFlags.tripOptions(spec);
         Strategy strategy = strategy(variant);
         if (strategy == null) {
@@ -246,7 +256,7 @@ public final class FleetMain implements Callable<Integer> {
             }
         }
         try {
-            FleetOptions o = new FleetOptions(osm, profile, strategy, matching, follow != null ? follow : fixes,
+            FleetOptions o = new FleetOptions(osm, profile, budgets, strategy, matching, follow != null ? follow : fixes,
                     kafkaBootstrap, inTopic, kafkaBounded, out, outTopic, parallelism, Math.round(maxOutOfOrderS * 1000),
                     Math.round(idleS * 1000), Math.round(checkpointS * 1000), new FixReading(trip, columns),
                     follow != null);
@@ -297,10 +307,10 @@ public final class FleetMain implements Callable<Integer> {
         }
         try {
             long t = System.nanoTime();
-            NetworkHolder.get(o.osm(), o.profile());
+            NetworkHolder.get(o.osm(), o.profile(), o.budgets());
             System.err.printf(Locale.ROOT, "stp-iwc-fleet: map %s read in %.1f s%n", o.osm(), (System.nanoTime() - t) / 1e9);
         } catch (InputException e) {
-            return fail(3, e.getMessage());
+            return fail(3, FixLines.told(e));
         } catch (RuntimeException e) {
             return fail(3, o.osm() + ": " + e.getMessage());
         }

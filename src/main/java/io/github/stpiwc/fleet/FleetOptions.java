@@ -2,6 +2,7 @@ package io.github.stpiwc.fleet;
 
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.matching.Strategy;
+import io.github.stpiwc.osm.LoadOptions;
 import io.github.stpiwc.osm.RoadProfile;
 import java.io.Serializable;
 
@@ -9,8 +10,9 @@ import java.io.Serializable;
  * How the fleet job runs: where fixes come from and matches go, and the matching and streaming
  * parameters. Exactly one input (a fixes file, or a Kafka topic); at least one output.
  *
- * @param osm             the map, a path every task manager can read (OSM XML, plain or gzip)
+ * @param osm             the map, a path every task manager can read (OSM XML, plain or gzip, or OSM PBF)
  * @param profile         the roads kept
+ * @param budgets         the limits on reading the map (PBF: bytes, elements, inflation), as {@code match} takes them
  * @param strategy        the strategy of every vehicle
  * @param matching        the parameters of the matcher (STP, IWC, TP), as {@code match} takes them
  * @param fixes           the fixes file (or folder); {@code null} with Kafka input
@@ -26,7 +28,7 @@ import java.io.Serializable;
  * @param reading         how the lines are read: columns, units, zone (as {@code match}), a topic's columns
  * @param follow          whether {@code fixes} is a folder watched for new files until the job is stopped
  */
-public record FleetOptions(String osm, RoadProfile profile, Strategy strategy, MatchOptions matching,
+public record FleetOptions(String osm, RoadProfile profile, LoadOptions budgets, Strategy strategy, MatchOptions matching,
                            String fixes,
                            String kafkaBootstrap, String inTopic, boolean kafkaBounded, String out, String outTopic,
                            int parallelism, long maxOutOfOrderMs, long idleMs, long checkpointMs,
@@ -37,8 +39,8 @@ public record FleetOptions(String osm, RoadProfile profile, Strategy strategy, M
         if (osm == null) {
             throw new IllegalArgumentException("--osm is required");
         }
-        if (matching == null || reading == null) {
-            throw new IllegalArgumentException("the matching and reading options must be given");
+        if (budgets == null || matching == null || reading == null) {
+            throw new IllegalArgumentException("the map budgets, matching and reading options must be given");
         }
         if (follow && fixes == null) {
             throw new IllegalArgumentException("--follow watches a folder of fixes files");
@@ -68,47 +70,47 @@ public record FleetOptions(String osm, RoadProfile profile, Strategy strategy, M
 
     /** File input and output, TP with the default options (online, lag 2), 5 s out of order, 120 s idle, checkpoints every second. */
     public static FleetOptions files(String osm, String fixes, String out, int parallelism) {
-        return new FleetOptions(osm, RoadProfile.CAR, Strategy.TP, MatchOptions.defaults(),
+        return new FleetOptions(osm, RoadProfile.CAR, LoadOptions.defaults(), Strategy.TP, MatchOptions.defaults(),
                 fixes, null, null, false, out, null, parallelism, 5_000, 120_000, 1_000,
                 FixReading.defaults(), false);
     }
 
     /** The same with other matching options. */
     public FleetOptions withMatching(MatchOptions other) {
-        return new FleetOptions(osm, profile, strategy, other, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
+        return new FleetOptions(osm, profile, budgets, strategy, other, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
                 outTopic, parallelism, maxOutOfOrderMs, idleMs, checkpointMs, reading, follow);
     }
 
     public FleetOptions withOrder(long maxOutOfOrder, long idle) {
-        return new FleetOptions(osm, profile, strategy, matching, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
+        return new FleetOptions(osm, profile, budgets, strategy, matching, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
                 outTopic, parallelism, maxOutOfOrder, idle, checkpointMs, reading, follow);
     }
 
     public FleetOptions withCheckpointMs(long ms) {
-        return new FleetOptions(osm, profile, strategy, matching, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
+        return new FleetOptions(osm, profile, budgets, strategy, matching, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
                 outTopic, parallelism, maxOutOfOrderMs, idleMs, ms, reading, follow);
     }
 
     /** The same job reading from and writing to Kafka topics (bounded: stops at the offsets found at start). */
     public FleetOptions withKafka(String bootstrap, String in, String outTo, boolean bounded) {
-        return new FleetOptions(osm, profile, strategy, matching, in == null ? fixes : null, bootstrap, in, bounded, out,
+        return new FleetOptions(osm, profile, budgets, strategy, matching, in == null ? fixes : null, bootstrap, in, bounded, out,
                 outTo, parallelism, maxOutOfOrderMs, idleMs, checkpointMs, reading, follow);
     }
 
     public FleetOptions withFixes(String file) {
-        return new FleetOptions(osm, profile, strategy, matching, file, kafkaBootstrap, null, kafkaBounded, out,
+        return new FleetOptions(osm, profile, budgets, strategy, matching, file, kafkaBootstrap, null, kafkaBounded, out,
                 outTopic, parallelism, maxOutOfOrderMs, idleMs, checkpointMs, reading, follow);
     }
 
     /** The same with other reading options. */
     public FleetOptions withReading(FixReading other) {
-        return new FleetOptions(osm, profile, strategy, matching, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
+        return new FleetOptions(osm, profile, budgets, strategy, matching, fixes, kafkaBootstrap, inTopic, kafkaBounded, out,
                 outTopic, parallelism, maxOutOfOrderMs, idleMs, checkpointMs, other, follow);
     }
 
     /** The same watching a folder for new files until stopped. */
     public FleetOptions following(String folder) {
-        return new FleetOptions(osm, profile, strategy, matching, folder, kafkaBootstrap, null, kafkaBounded, out,
+        return new FleetOptions(osm, profile, budgets, strategy, matching, folder, kafkaBootstrap, null, kafkaBounded, out,
                 outTopic, parallelism, maxOutOfOrderMs, idleMs, checkpointMs, reading, true);
     }
 }

@@ -2,6 +2,7 @@ package io.github.stpiwc.fleet;
 
 import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.LoadOptions;
 import io.github.stpiwc.osm.RoadProfile;
 import java.nio.file.Path;
 import java.util.Map;
@@ -18,14 +19,20 @@ public final class NetworkHolder {
     private NetworkHolder() {
     }
 
-    /**
-     * The network of a map file for a profile, read by the first caller while the others wait.
-     *
-     * @throws io.github.stpiwc.InputException when the map cannot be read
-     */
+    /** The network of a map file for a profile, within the default budgets. */
     public static RoadNetwork get(String path, RoadProfile profile) {
-        return NETWORKS.computeIfAbsent(Path.of(path).toAbsolutePath().normalize() + "|" + profile,
-                k -> MapMatching.loadNetwork(Path.of(path), profile).network());
+        return get(path, profile, LoadOptions.defaults());
+    }
+
+    /**
+     * The network of a map file for a profile, read within the budgets given by the first caller while
+     * the others wait.
+     *
+     * @throws io.github.stpiwc.InputException when the map cannot be read, or is over a budget
+     */
+    public static RoadNetwork get(String path, RoadProfile profile, LoadOptions budgets) {
+        return NETWORKS.computeIfAbsent(Path.of(path).toAbsolutePath().normalize() + "|" + profile + "|" + budgets,
+                k -> MapMatching.loadNetwork(Path.of(path), profile, budgets).network());
     }
 
     /** How many networks this process holds. */

@@ -74,6 +74,9 @@ final class RunFolder {
         return checkpoints;
     }
 
+    /** Whether {@link #prepare} wrote the record of a new run rather than of one it continues. */
+    private boolean recordMade;
+
     /**
      * Checks the folder against this run and readies it: on {@link Mode#OVERWRITE} the old run's output,
      * record and checkpoints are removed; the record is then written as running.
@@ -85,6 +88,7 @@ final class RunFolder {
      */
     Optional<Path> prepare(String options, String command, Mode mode) throws Refused, IOException {
         Properties record = record();
+        recordMade = record == null || mode == Mode.OVERWRITE;
         Optional<Path> restore = Optional.empty();
         if (mode == Mode.OVERWRITE) {
             clear();
@@ -113,6 +117,16 @@ final class RunFolder {
         Files.createDirectories(out);
         write(options, command, "running");
         return restore;
+    }
+
+    /**
+     * The run stopped before its job began (an input refused up front): a record this run made is
+     * taken back, so that the folder is as a new run finds it; a stopped run it was to resume stays.
+     */
+    void abandon() throws IOException {
+        if (recordMade) {
+            Files.deleteIfExists(out.resolve(RECORD));
+        }
     }
 
     /**

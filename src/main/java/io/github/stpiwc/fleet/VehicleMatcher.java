@@ -8,6 +8,7 @@ import io.github.stpiwc.matching.Matcher;
 import io.github.stpiwc.matching.MatcherState;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
+import io.github.stpiwc.osm.LoadOptions;
 import io.github.stpiwc.osm.RoadProfile;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
@@ -54,6 +55,7 @@ public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix,
 
     private final String osm;
     private final RoadProfile profile;
+    private final LoadOptions budgets;
     private final Strategy strategy;
     private final MatchOptions options;
     private final long idleMs;
@@ -82,16 +84,20 @@ public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix,
 
     /**
      * @param osm      the map, a path every task manager can read
+     * @param profile  the roads kept
+     * @param budgets  the limits on reading the map
      * @param strategy the strategy of every vehicle
      * @param options  the parameters of the matcher
      * @param idleMs   the idle timeout [ms of event time]
      */
-    public VehicleMatcher(String osm, RoadProfile profile, Strategy strategy, MatchOptions options, long idleMs) {
+    public VehicleMatcher(String osm, RoadProfile profile, LoadOptions budgets, Strategy strategy, MatchOptions options,
+                          long idleMs) {
         if (idleMs <= 0) {
             throw new IllegalArgumentException("idle timeout must be > 0 ms: " + idleMs);
         }
         this.osm = osm;
         this.profile = profile;
+        this.budgets = budgets;
         this.strategy = strategy;
         this.options = options;
         this.idleMs = idleMs;
@@ -99,7 +105,7 @@ public final class VehicleMatcher extends KeyedProcessFunction<String, FleetFix,
 
     @Override
     public void open(OpenContext context) {
-        network = NetworkHolder.get(osm, profile);
+        network = NetworkHolder.get(osm, profile, budgets);
         int held = Math.max(1, Integer.getInteger(MATCHERS_HELD_PROPERTY, MATCHERS_HELD));
         matchers = new LinkedHashMap<>(16, 0.75f, true) {
             @Override

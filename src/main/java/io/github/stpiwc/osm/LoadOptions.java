@@ -1,5 +1,7 @@
 package io.github.stpiwc.osm;
 
+import java.io.Serializable;
+
 /**
  * The budgets of reading a map: what a PBF file may inflate to and hold before it is refused, in
  * one line naming the block, its byte offset and the budget exceeded, before the work it would
@@ -22,7 +24,7 @@ package io.github.stpiwc.osm;
  *                     {@link #INFLATION_FLOOR_BYTES} may inflate to [1]
  */
 public record LoadOptions(long maxBytes, long maxNodes, long maxWays, long maxRelations, long maxStrings,
-                          int maxInflation) {
+                          int maxInflation) implements Serializable {
 
     /** Blocks up to this size are not checked against {@link #maxInflation()}: small blocks compress well [bytes]. */
     public static final int INFLATION_FLOOR_BYTES = 1 << 20;

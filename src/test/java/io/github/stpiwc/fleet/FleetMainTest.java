@@ -150,6 +150,20 @@ class FleetMainTest {
     }
 
     @Test
+    void aMapOverABudgetIsExit3NamingTheBudgetsFlag() {
+        String[] r = run("--osm", "src/test/resources/io/github/stpiwc/osm/andorra.osm.pbf", "--max-map-nodes", "100",
+                "--fixes", FleetRuns.FLEET.toString(), "--out", dir.resolve("o").toString());
+        assertEquals("3", r[0]);
+        String last = r[1].strip().lines().reduce((a, b) -> b).orElse("");
+        assertTrue(last.endsWith("past the budget of 100 (or raise it with --max-map-nodes)"), r[1]);
+        assertTrue(!r[1].contains("\tat "), "no stack trace: " + r[1]);
+        // refused before its job began: the same folder takes the next run as new
+        String[] again = run("--osm", FleetRuns.MAP.toString(), "--fixes", FleetRuns.FLEET.toString(), "--out",
+                dir.resolve("o").toString());
+        assertEquals("0", again[0], again[1]);
+    }
+
+    @Test
     void missingFixesAreExit3() {
         String[] r = run("--osm", FleetRuns.MAP.toString(), "--fixes", dir.resolve("none.csv").toString(), "--out",
                 dir.resolve("o").toString());
