@@ -209,7 +209,7 @@ public final class FleetMain implements Callable<Integer> {
             long t0 = System.nanoTime();
             Activity.begin("running the fleet job on " + (o.fixes() != null ? o.fixes() : "topic " + o.inTopic()));
             JobClient job = env.executeAsync("stp-iwc-fleet");
-            Thread progress = new Thread(() -> progress(t0), "progress");
+            Thread progress = new Thread(() -> FleetProgress.print(t0), "progress");
             progress.setDaemon(true);
             progress.start();
             JobExecutionResult r = job.getJobExecutionResult().get();
@@ -317,21 +317,6 @@ public final class FleetMain implements Callable<Integer> {
         return null;
     }
 
-    /** Whether standard error is a terminal: the progress line then rewrites itself, else it is a line every 10 s. */
-    private static final boolean TTY = System.console() != null;
-
-    private static void progress(long t0) {
-        try {
-            while (!Thread.currentThread().isInterrupted()) {
-                Thread.sleep(TTY ? 1000 : 10_000);
-                System.err.printf(Locale.ROOT, (TTY ? "\r" : "") + "%,d fixes read, %,d matches out, %.0f s" + (TTY ? ""
-                        : "%n"), FleetProgress.FIXES.get(), FleetProgress.ROWS.get(), (System.nanoTime() - t0) / 1e9);
-            }
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-    }
-
     /**
      * Prints the run's line (and the first bad lines) and returns its exit code: 3 when every line was bad
      * or a file changed while it was read, 5 when there was no fix at all, 6 when no fix matched, else 0.
@@ -343,7 +328,7 @@ public final class FleetMain implements Callable<Integer> {
         long changed = count(r, FleetJob.CHANGED_FILES);
         long rows = count(r, FleetJob.ROWS);
         long matched = count(r, FleetJob.MATCHED);
-        System.err.printf(Locale.ROOT, (TTY ? "%n" : "") + "%,d fixes in %.1f s (%,.0f fixes/s), %,d matches%s, %,d late%s, "
+        System.err.printf(Locale.ROOT, (FleetProgress.TTY ? "%n" : "") + "%,d fixes in %.1f s (%,.0f fixes/s), %,d matches%s, %,d late%s, "
                         + "%,d bad lines%s%n",
                 fixesIn, seconds, fixesIn / seconds, rows,
                 o.out() == null ? "" : " in " + Path.of(o.out(), "matches"), late,
