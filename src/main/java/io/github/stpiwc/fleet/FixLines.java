@@ -44,7 +44,7 @@ final class FixLines {
         return new FixLines(rows);
     }
 
-    /** The one line an unreadable header gives, its remedy in the launcher's flags. */
+    /** The one line a refused input gives (a header, the map), its remedy in the launcher's flags. */
     static String told(InputException e) {
         // the fleet has no --skip-bad-rows: a stream always goes past a bad line
         return e.messageWithRemedy(e.remedy() == InputException.Remedy.SKIP_BAD_ROWS ? "" : Remedies.inFlags(e.remedy()));

@@ -13,8 +13,7 @@ import java.util.Arrays;
  * search (a matcher reads its router within one update). On a network without turn restrictions the
  * search settles nodes; with them, or with turns priced by their angle, it settles arcs (edge-based),
  * so that a turn from an arc onto the next is checked against the restrictions, and priced, at the
- * node they share. Not thread-safe: one router per
- * matcher.
+ * node they share. Not thread-safe: one router per matcher.
  */
 final class RoadRouter {
 
@@ -161,7 +160,7 @@ final class RoadRouter {
     /**
      * What turning at a node from segment {@code from} onto segment {@code to} adds [m]: {@link #uTurnM}
      * back along the same segment; at a junction, with turns priced, the cost of the turn's angle;
-     * else 0 (from no segment: -1).
+     * else 0, as where the drive comes from no segment ({@code from} -1).
      */
     private double turnM(int from, int node, int to) {
         if (from == to) {
