@@ -50,14 +50,41 @@ public final class OutputDirectory implements AutoCloseable {
     private final Set<Path> made = new HashSet<>();
     /** Removes the staging folder when the JVM is stopped (SIGTERM, SIGINT) before commit or close. */
     private final Thread onShutdown;
+    /** Whether the JVM is stopping: no folder is made in the staging folder any more. Guarded by {@link #made}. */
+    private boolean stopping;
+    /** How long a stopping JVM goes on removing a staging folder that its writers still write in. */
+    private static final Duration REMOVAL = Duration.ofSeconds(2);
 
     private OutputDirectory(Path dir, Path staging, String stamp) {
         this.dir = dir;
         this.staging = staging;
         this.stamp = stamp;
         this.made.add(staging);
-        this.onShutdown = new Thread(() -> deleteQuietly(staging), "remove " + staging.getFileName());
+        this.onShutdown = new Thread(this::removeOnStop, "remove " + staging.getFileName());
         Runtime.getRuntime().addShutdownHook(onShutdown);
+    }
+
+    /**
+     * The JVM is stopping before the run was committed: the staging folder is removed while the run's
+     * writers may still be writing in it (they run until the JVM halts), so no folder is made in it
+     * any more, and it is removed again until it is gone (a file a writer created meanwhile keeps
+     * its folder from being removed).
+     */
+    private void removeOnStop() {
+        synchronized (made) {
+            stopping = true;
+        }
+        long deadline = System.nanoTime() + REMOVAL.toNanos();
+        deleteQuietly(staging);
+        while (Files.exists(staging, LinkOption.NOFOLLOW_LINKS) && System.nanoTime() < deadline) {
+            try {
+                Thread.sleep(10);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return;
+            }
+            deleteQuietly(staging);
+        }
     }
 
     /** The run is over (committed or closed): the JVM's stop no longer concerns its staging folder. */
@@ -216,11 +243,16 @@ public final class OutputDirectory implements AutoCloseable {
         if (!p.startsWith(staging) || p.equals(staging)) {
             throw new IllegalArgumentException("not a file name inside the run: " + name);
         }
-        if (made.add(p.getParent())) {
-            try {
-                Files.createDirectories(p.getParent());
-            } catch (IOException e) {
-                throw new OutputException(dir + ": cannot write in the output folder (" + reason(e) + ")");
+        synchronized (made) {
+            if (stopping) {
+                throw new OutputException(dir + ": the run is being stopped");
+            }
+            if (made.add(p.getParent())) {
+                try {
+                    Files.createDirectories(p.getParent());
+                } catch (IOException e) {
+                    throw new OutputException(dir + ": cannot write in the output folder (" + reason(e) + ")");
+                }
             }
         }
         return p;
