@@ -47,7 +47,8 @@ final class FixLines {
     /** The one line a refused input gives (a header, the map), its remedy in the launcher's flags. */
     static String told(InputException e) {
         // the fleet has no --skip-bad-rows: a stream always goes past a bad line
-        return e.messageWithRemedy(e.remedy() == InputException.Remedy.SKIP_BAD_ROWS ? "" : Remedies.inFlags(e.remedy()));
+        return e.messageWithRemedy(
+                e.remedy() == InputException.Remedy.SKIP_BAD_ROWS ? "" : Remedies.inFlags(e.remedy()));
     }
 
     /** How the columns were read, as {@code match} says it. */

@@ -18,17 +18,13 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.Comparator;
 import java.util.EnumSet;
-import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutionException;
 import java.util.stream.Collectors;
-import java.util.stream.Stream;
 import org.apache.flink.api.common.JobExecutionResult;
 import org.apache.flink.configuration.Configuration;
 import org.apache.flink.configuration.RestartStrategyOptions;
@@ -217,7 +213,7 @@ public final class FleetMain implements Callable<Integer> {
             if (durable != null) {
                 durable.finished();
             }
-            return summary(r, o, (System.nanoTime() - t0) / 1e9);
+            return FleetSummary.print(r, o, (System.nanoTime() - t0) / 1e9);
         } catch (ExecutionException | RuntimeException e) {
             if (outOfMemory(e)) {
                 return fail(1, Activity.outOfMemory());
@@ -317,54 +313,6 @@ public final class FleetMain implements Callable<Integer> {
         return null;
     }
 
-    /**
-     * Prints the run's line (and the first bad lines) and returns its exit code: 3 when every line was bad
-     * or a file changed while it was read, 5 when there was no fix at all, 6 when no fix matched, else 0.
-     */
-    private static int summary(JobExecutionResult r, FleetOptions o, double seconds) throws IOException {
-        long fixesIn = count(r, FleetJob.FIXES);
-        long late = count(r, FleetJob.LATE_FIXES);
-        long bad = count(r, FleetJob.BAD_LINES);
-        long changed = count(r, FleetJob.CHANGED_FILES);
-        long rows = count(r, FleetJob.ROWS);
-        long matched = count(r, FleetJob.MATCHED);
-        System.err.printf(Locale.ROOT, (FleetProgress.TTY ? "%n" : "") + "%,d fixes in %.1f s (%,.0f fixes/s), %,d matches%s, %,d late%s, "
-                        + "%,d bad lines%s%n",
-                fixesIn, seconds, fixesIn / seconds, rows,
-                o.out() == null ? "" : " in " + Path.of(o.out(), "matches"), late,
-                late > 0 && o.out() != null ? " (" + Path.of(o.out(), "late") + ")" : "", bad,
-                bad + changed > 0 && o.out() != null ? " (" + Path.of(o.out(), "bad") + ")" : "");
-        if (bad + changed > 0 && o.out() != null) {
-            try (Stream<Path> files = Files.walk(Path.of(o.out(), "bad"))) {
-                List<Path> parts = files.filter(Files::isRegularFile)
-                        .filter(f -> !f.getFileName().toString().startsWith(".")).sorted().toList();
-                List<String> lines = new ArrayList<>();
-                for (Path f : parts) {
-                    lines.addAll(Files.readAllLines(f));
-                }
-                // a changed file first: it says why lines may be missing
-                lines.sort(Comparator.comparing(l -> !l.contains(": changed while it was read")));
-                lines.stream().limit(5).forEach(l -> System.err.println("stp-iwc-fleet: " + l));
-            }
-        }
-        if (changed > 0 || (fixesIn == 0 && bad > 0)) {
-            return fail(3, changed > 0 ? changed + " file(s) changed while they were read: their matches may miss lines"
-                    : "every line was bad: nothing to match");
-        }
-        if (fixesIn == 0) {
-            return fail(5, "no fix in the input: nothing to match");
-        }
-        if (matched == 0) {
-            return fail(6, "no fix matched a road of " + o.osm() + " (outputs written): is it the fleet's map?");
-        }
-        return 0;
-    }
-
-    private static long count(JobExecutionResult r, String name) {
-        Object v = r.getAccumulatorResult(name);
-        return v instanceof Long l ? l : 0;
-    }
-
     /** Whether the job failed for want of heap, in a task or here. */
     private static boolean outOfMemory(Throwable e) {
         for (Throwable t = e; t != null; t = t.getCause() == t ? null : t.getCause()) {
@@ -383,7 +331,8 @@ public final class FleetMain implements Callable<Integer> {
         return t.getClass().getSimpleName() + ": " + t.getMessage();
     }
 
-    private static int fail(int code, String message) {
+    /** Prints the launcher's one line for a refusal or failure and returns its exit code. */
+    static int fail(int code, String message) {
         System.err.println("stp-iwc-fleet: " + message);
         return code;
     }

@@ -164,6 +164,16 @@ class FleetMainTest {
     }
 
     @Test
+    void theSummarysBadLinesAreTheFirstFiveAChangedFilesFirst() throws Exception {
+        Path bad = Files.createDirectories(dir.resolve("bad/2026-12-18--10"));
+        Files.writeString(bad.resolve("part-0-0"), "a.csv:2: no time\na.csv:3: no time\na.csv:4: no time\n");
+        Files.writeString(bad.resolve("part-1-0"), "b.csv:2: no time\nb.csv: changed while it was read\nb.csv:9: no time\n");
+        Files.writeString(bad.resolve(".part-2-0.inprogress"), "c.csv:2: not committed\n");
+        assertEquals(java.util.List.of("b.csv: changed while it was read", "a.csv:2: no time", "a.csv:3: no time",
+                "a.csv:4: no time", "b.csv:2: no time"), FleetSummary.firstBadLines(dir.resolve("bad"), 5));
+    }
+
+    @Test
     void missingFixesAreExit3() {
         String[] r = run("--osm", FleetRuns.MAP.toString(), "--fixes", dir.resolve("none.csv").toString(), "--out",
                 dir.resolve("o").toString());
