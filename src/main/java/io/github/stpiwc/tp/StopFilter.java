@@ -8,7 +8,8 @@ import io.github.stpiwc.trajectory.GpsFix;
 /**
  * TP's filter of fixes that bring no new observation (Newson and Krumm: the GPS error of a vehicle
  * standing still is not independent from fix to fix): a fix that stays within the minimum move of
- * the last fix used follows it and shares its match, however long it came after it.
+ * the last fix used follows it, however long it came after it, and takes its segment or one nearer
+ * it on the drive on ({@link #nearest}).
  */
 final class StopFilter {
 

@@ -33,7 +33,8 @@ import java.util.List;
  *   <li>decoding ({@link LagViterbi}): online (lag 0-2) a point is decided when {@code lag} more
  *       points have arrived, from the best path at that moment; offline from the best path over the
  *       whole trip;</li>
- *   <li>stops ({@link StopFilter}): a fix that stays near the last one used shares its match;
+ *   <li>stops ({@link StopFilter}): a fix that stays near the last one used is no observation: it
+ *       takes that fix's segment, or one nearer it on the drive to the next fix;
  *       online, one that comes {@link TpParameters#maxWaitS()} after it has the waiting points
  *       decided on what has arrived, so a standing vehicle's points are not held back.</li>
  * </ul>

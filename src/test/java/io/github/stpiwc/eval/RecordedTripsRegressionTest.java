@@ -8,7 +8,6 @@ import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
-import io.github.stpiwc.tp.TpParameters;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripOptions;
 import io.github.stpiwc.trajectory.TripReader;
@@ -48,20 +47,13 @@ class RecordedTripsRegressionTest {
                 EnumSet.allOf(Strategy.class)).scores();
         assertEquals(judged, s.get("iwc").judged());
         assertEquals(judged, s.get("TP").judged(), "every matcher is judged on the same points");
-        assertAtLeast(s0, s.get("S0"), "S0");
-        assertAtLeast(gv, s.get("GV"), "GV");
-        assertAtLeast(av, s.get("AV"), "AV");
-        assertAtLeast(iwc, s.get("iwc"), "iwc");
-        assertAtLeast(tpOnline, s.get("TP"), "TP online");
+        ScoreFloors.assertAtLeast(s0, s.get("S0"), "S0");
+        ScoreFloors.assertAtLeast(gv, s.get("GV"), "GV");
+        ScoreFloors.assertAtLeast(av, s.get("AV"), "AV");
+        ScoreFloors.assertAtLeast(iwc, s.get("iwc"), "iwc");
+        ScoreFloors.assertAtLeast(tpOnline, s.get("TP"), "TP online");
         assertTrue(s.get("TP").goodnessPct() >= s.get("nearest").goodnessPct(), "TP never below nearest-road");
-        MatchOptions offline = online.withTp(online.tp().withLag(TpParameters.FULL_LAG));
-        VariantScore tp = new Evaluator(offline).evaluate(track, network, trip, truth, EnumSet.of(Strategy.TP))
-                .scores().get("TP");
-        assertAtLeast(tpOffline, tp, "TP offline");
-    }
-
-    private static void assertAtLeast(double floorPct, VariantScore s, String variant) {
-        assertTrue(s.goodnessPct() >= floorPct,
-                () -> variant + " scored " + s.goodnessPct() + " % on the true route, floor " + floorPct + " %");
+        VariantScore tp = ScoreFloors.tpOffline(track, network, trip, truth);
+        ScoreFloors.assertAtLeast(tpOffline, tp, "TP offline");
     }
 }

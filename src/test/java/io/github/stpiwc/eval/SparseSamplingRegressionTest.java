@@ -7,7 +7,6 @@ import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.OsmReader;
 import io.github.stpiwc.osm.RoadProfile;
-import io.github.stpiwc.tp.TpParameters;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
 import io.github.stpiwc.trajectory.TripOptions;
@@ -44,11 +43,9 @@ class SparseSamplingRegressionTest {
         MatchOptions online = MatchOptions.defaults();
         Map<String, VariantScore> s = new Evaluator(online).evaluate(track, network, trip, truth,
                 EnumSet.of(Strategy.TP, Strategy.NEAREST)).scores();
-        MatchOptions offline = online.withTp(online.tp().withLag(TpParameters.FULL_LAG));
-        VariantScore tp = new Evaluator(offline).evaluate(track, network, trip, truth, EnumSet.of(Strategy.TP))
-                .scores().get("TP");
-        assertAtLeast(tpOnline, s.get("TP"), "TP online");
-        assertAtLeast(tpOffline, tp, "TP offline");
+        VariantScore tp = ScoreFloors.tpOffline(track, network, trip, truth);
+        ScoreFloors.assertAtLeast(tpOnline, s.get("TP"), "TP online");
+        ScoreFloors.assertAtLeast(tpOffline, tp, "TP offline");
         assertTrue(tp.goodnessPct() >= s.get("nearest").goodnessPct(), "TP offline never below nearest-road");
     }
 
@@ -60,10 +57,5 @@ class SparseSamplingRegressionTest {
             kept.add(new GpsFix(kept.size(), f.time(), f.latDeg(), f.lonDeg(), f.speedMps(), f.line()));
         }
         return new Trajectory(trip.source(), kept, trip.skippedRows());
-    }
-
-    private static void assertAtLeast(double floorPct, VariantScore s, String variant) {
-        assertTrue(s.goodnessPct() >= floorPct,
-                () -> variant + " scored " + s.goodnessPct() + " % on the true route, floor " + floorPct + " %");
     }
 }

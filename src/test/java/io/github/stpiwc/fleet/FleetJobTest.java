@@ -45,15 +45,11 @@ class FleetJobTest {
     @TempDir
     Path dir;
 
-    private FleetOptions options(Path fixes, Path out) {
-        return FleetOptions.files(FleetRuns.MAP.toString(), fixes.toString(), out.toString(), 2).withCheckpointMs(100);
-    }
-
     @Test
     void eachVehicleGetsExactlyTheMatchesOfTheSingleProcessRun() throws Exception {
         List<String> lines = FleetRuns.fleetLines();
         Path out = dir.resolve("out");
-        JobExecutionResult r = FleetRuns.run(options(FleetRuns.FLEET, out), s -> s, s -> { });
+        JobExecutionResult r = FleetRuns.run(FleetRuns.options(FleetRuns.FLEET, out), s -> s, s -> { });
         Map<String, List<String>> expected = FleetRuns.reference(lines, Files.createDirectories(dir.resolve("trips")));
         assertEquals(expected, FleetRuns.committedRows(out));
         assertEquals(6, expected.size());
@@ -67,7 +63,7 @@ class FleetJobTest {
         System.setProperty(VehicleMatcher.MATCHERS_HELD_PROPERTY, "1");
         try {
             Path out = dir.resolve("out");
-            FleetRuns.run(options(FleetRuns.FLEET, out), s -> s, s -> { });
+            FleetRuns.run(FleetRuns.options(FleetRuns.FLEET, out), s -> s, s -> { });
             assertEquals(FleetRuns.reference(FleetRuns.fleetLines(), Files.createDirectories(dir.resolve("trips"))),
                     FleetRuns.committedRows(out));
         } finally {
@@ -123,7 +119,7 @@ class FleetJobTest {
         assertEquals(6, lateLines.size());
         assertTrue(!shuffled.equals(lines), "the order changed");
         Path out = dir.resolve("out");
-        JobExecutionResult r = FleetRuns.run(options(FleetRuns.write(dir.resolve("shuffled.csv"), shuffled), out)
+        JobExecutionResult r = FleetRuns.run(FleetRuns.options(FleetRuns.write(dir.resolve("shuffled.csv"), shuffled), out)
                 .withOrder(boundMs, 120_000), s -> s, s -> { });
 
         assertEquals(6L, (Long) r.getAccumulatorResult(FleetJob.LATE_FIXES), "late: "
@@ -143,7 +139,7 @@ class FleetJobTest {
         FailOnce.reset();
         FleetProgress.FIXES.set(0);
         Path out = dir.resolve("out");
-        FleetRuns.run(options(FleetRuns.FLEET, out), in -> in.map(new Slowly()).name("slowly").setParallelism(1),
+        FleetRuns.run(FleetRuns.options(FleetRuns.FLEET, out), in -> in.map(new Slowly()).name("slowly").setParallelism(1),
                 s -> s.map(new FailOnce()).name("fails once"), s -> { });
 
         assertTrue(FailOnce.FAILED.get(), "the task threw");
@@ -169,7 +165,7 @@ class FleetJobTest {
         }
         Collected.FINISHED.clear();
         Path out = dir.resolve("out");
-        FleetRuns.run(options(FleetRuns.write(dir.resolve("cut.csv"), cut), out).withOrder(5_000, 20_000), s -> s,
+        FleetRuns.run(FleetRuns.options(FleetRuns.write(dir.resolve("cut.csv"), cut), out).withOrder(5_000, 20_000), s -> s,
                 s -> s.finished().addSink(new Collected()).setParallelism(1));
 
         VehicleFinished first = Collected.FINISHED.stream().filter(f -> f.vehicleId().equals("v0000")).findFirst()
@@ -191,7 +187,7 @@ class FleetJobTest {
             both.add(f[0] + "," + java.time.Instant.parse(f[1]).plusSeconds(3600) + "," + f[2]);
         }
         Path out = dir.resolve("out");
-        FleetRuns.run(options(FleetRuns.write(dir.resolve("twice.csv"), both), out), s -> s, s -> { });
+        FleetRuns.run(FleetRuns.options(FleetRuns.write(dir.resolve("twice.csv"), both), out), s -> s, s -> { });
 
         Map<String, List<String>> rows = FleetRuns.committedRows(out);
         Map<String, List<String>> first = FleetRuns.reference(lines, Files.createDirectories(dir.resolve("trips")));
@@ -223,7 +219,7 @@ class FleetJobTest {
         lines.add(100, "v0001,2015-01-01T00:00:30Z,41.7,twelve,3");
         lines.add(300, "v0002;2015-01-01T00:01:00Z;41.7;12.6");
         Path out = dir.resolve("out");
-        JobExecutionResult r = FleetRuns.run(options(FleetRuns.write(dir.resolve("bad.csv"), lines), out), s -> s,
+        JobExecutionResult r = FleetRuns.run(FleetRuns.options(FleetRuns.write(dir.resolve("bad.csv"), lines), out), s -> s,
                 s -> { });
         assertEquals(2L, (Long) r.getAccumulatorResult(FleetJob.BAD_LINES));
         assertEquals(List.of("bad.csv:102: longitude 'twelve' is not a number",

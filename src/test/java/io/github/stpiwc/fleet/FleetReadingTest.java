@@ -36,10 +36,6 @@ class FleetReadingTest {
     @TempDir
     Path dir;
 
-    private FleetOptions options(Path fixes, Path out) {
-        return FleetOptions.files(FleetRuns.MAP.toString(), fixes.toString(), out.toString(), 2).withCheckpointMs(100);
-    }
-
     /** The fleet's lines, {@code vehicle_id,timestamp,latitude,longitude,speed}, each rewritten. */
     private static List<String> rewritten(List<String> lines, Function<String[], String> row) {
         List<String> out = new ArrayList<>();
@@ -75,7 +71,7 @@ class FleetReadingTest {
         }
         Path fixes = Files.write(dir.resolve("fleet.csv"), file);
         Path out = dir.resolve("out");
-        FleetRuns.run(options(fixes, out), s -> s, s -> { });
+        FleetRuns.run(FleetRuns.options(fixes, out), s -> s, s -> { });
         assertEquals(FleetRuns.reference(lines, Files.createDirectories(dir.resolve("trips"))),
                 FleetRuns.committedRows(out), how);
     }
@@ -89,7 +85,7 @@ class FleetReadingTest {
         Path in = Files.createDirectories(dir.resolve("in"));
         Path out = dir.resolve("out");
         StreamExecutionEnvironment env = StreamExecutionEnvironment.getExecutionEnvironment();
-        FleetJob.build(env, options(in, out).following(in.toString()), s -> s);
+        FleetJob.build(env, FleetRuns.options(in, out).following(in.toString()), s -> s);
         JobClient job = env.executeAsync("follow test");
         try {
             moveIn(FleetRuns.write(dir.resolve("a.csv"), lines), in);

@@ -31,6 +31,11 @@ final class FleetRuns {
     static final Path MAP = resource("map2x1.osm.gz");
     static final Path FLEET = resource("fleet.csv");
 
+    /** The job over a fixes file into an output folder: the map above, parallelism 2, a checkpoint every 0.1 s. */
+    static FleetOptions options(Path fixes, Path out) {
+        return FleetOptions.files(MAP.toString(), fixes.toString(), out.toString(), 2).withCheckpointMs(100);
+    }
+
     private FleetRuns() {
     }
 
