@@ -37,6 +37,7 @@
     <flink-kafka.version>5.0.0-2.2</flink-kafka.version>
     <kafka.version>4.2.0</kafka.version>
     <slf4j.version>2.0.17</slf4j.version>
+    <jetty.version>12.1.15</jetty.version>
   </properties>
 
   <dependencyManagement>
@@ -97,6 +98,13 @@
          Optional: this project compiles, tests and shades with them, but a program that depends on
          io.github.stpiwc:stp-iwc does not get them (nor their 60-odd jars); .ci/consumer checks it.
          Not provided: the fleet jar runs embedded (java -jar), so it must carry Flink itself. -->
+    <!-- the HTTP server of the serve command (README, "Serve"): in the CLI jar, optional for a library user -->
+    <dependency>
+      <groupId>org.eclipse.jetty</groupId>
+      <artifactId>jetty-server</artifactId>
+      <version>${jetty.version}</version>
+      <optional>true</optional>
+    </dependency>
     <dependency>
       <groupId>org.apache.flink</groupId>
       <artifactId>flink-streaming-java</artifactId>
@@ -263,6 +271,9 @@
                   <include>org.jline:*</include>
                   <include>org.openstreetmap.pbf:*</include>
                   <include>com.google.protobuf:*</include>
+                  <include>org.eclipse.jetty:*</include>
+                  <include>org.slf4j:slf4j-api</include>
+                  <include>org.slf4j:slf4j-nop</include>
                 </includes>
               </artifactSet>
               <transformers>
@@ -302,6 +313,12 @@
             <configuration>
               <outputFile>${project.build.directory}/stp-iwc-fleet.jar</outputFile>
               <createDependencyReducedPom>false</createDependencyReducedPom>
+              <!-- the server's HTTP stack is the CLI's, not the fleet job's -->
+              <artifactSet>
+                <excludes>
+                  <exclude>org.eclipse.jetty:*</exclude>
+                </excludes>
+              </artifactSet>
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
