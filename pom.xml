@@ -38,6 +38,7 @@
     <kafka.version>4.2.0</kafka.version>
     <slf4j.version>2.0.17</slf4j.version>
     <jetty.version>12.1.15</jetty.version>
+    <prometheus.version>1.10.0</prometheus.version>
   </properties>
 
   <dependencyManagement>
@@ -103,6 +104,19 @@
       <groupId>org.eclipse.jetty</groupId>
       <artifactId>jetty-server</artifactId>
       <version>${jetty.version}</version>
+      <optional>true</optional>
+    </dependency>
+    <!-- the server's /metrics: Prometheus's own metric types and text format, optional as Jetty -->
+    <dependency>
+      <groupId>io.prometheus</groupId>
+      <artifactId>prometheus-metrics-core</artifactId>
+      <version>${prometheus.version}</version>
+      <optional>true</optional>
+    </dependency>
+    <dependency>
+      <groupId>io.prometheus</groupId>
+      <artifactId>prometheus-metrics-exposition-textformats</artifactId>
+      <version>${prometheus.version}</version>
       <optional>true</optional>
     </dependency>
     <dependency>
@@ -272,6 +286,7 @@
                   <include>org.openstreetmap.pbf:*</include>
                   <include>com.google.protobuf:*</include>
                   <include>org.eclipse.jetty:*</include>
+                  <include>io.prometheus:*</include>
                   <include>org.slf4j:slf4j-api</include>
                   <include>org.slf4j:slf4j-nop</include>
                 </includes>
@@ -317,6 +332,7 @@
               <artifactSet>
                 <excludes>
                   <exclude>org.eclipse.jetty:*</exclude>
+                  <exclude>io.prometheus:*</exclude>
                 </excludes>
               </artifactSet>
               <transformers>
