@@ -15,7 +15,7 @@ import picocli.CommandLine;
 /** The {@code stp-iwc} command line: a thin layer over the library, one subcommand per job. */
 @Command(name = "stp-iwc", mixinStandardHelpOptions = true, versionProvider = VersionText.class,
         description = "Real-time map matching of GPS trips onto OpenStreetMap roads with STP-IWC.",
-        subcommands = {MatchCommand.class, EvaluateCommand.class, BenchCommand.class, NetworkCommand.class,
+        subcommands = {MatchCommand.class, EvaluateCommand.class, BenchCommand.class, NetworkCommand.class, ServeCommand.class,
                 CommandLine.HelpCommand.class},
         footer = {"", "Exit codes: 0 done, 1 internal error, 2 bad command line, 3 bad input file, "
                 + "4 output not writable, 5 trip too short to match, 6 no point matched (outputs written)."})
@@ -26,7 +26,7 @@ public final class Main implements Runnable {
 
     @Override
     public void run() {
-        throw new CommandLine.ParameterException(spec.commandLine(), "choose a command: match, evaluate, bench, network");
+        throw new CommandLine.ParameterException(spec.commandLine(), "choose a command: match, evaluate, bench, network, serve");
     }
 
     @CommandLine.Option(names = "--debug", scope = CommandLine.ScopeType.INHERIT,

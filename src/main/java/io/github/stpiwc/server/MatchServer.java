@@ -166,7 +166,7 @@ public final class MatchServer implements AutoCloseable {
             String path;
             Map<String, List<String>> query;
             try {
-                path = uri.getDecodedPath();
+                path = decodePath(uri.getPath());
                 query = query(uri.getQuery());
             } catch (RuntimeException e) {
                 send(request, response, callback, "-", t0, Answers.error(400, "InvalidUrl",
@@ -202,7 +202,7 @@ public final class MatchServer implements AutoCloseable {
                 return true;
             }
             if (!endpoint.methods().contains(method)) {
-                send(request, response, callback, endpoint.name(), t0, Answers.error(405, "MethodNotAllowed",
+                send(request, response, callback, endpoint.name(), t0, Answers.error(405, "InvalidMethod",
                         method + " is not taken here; take " + String.join(" or ", endpoint.methods().stream().sorted()
                                 .toList())).withHeader("Allow", String.join(", ", endpoint.methods())));
                 return true;
@@ -277,6 +277,37 @@ public final class MatchServer implements AutoCloseable {
         if (log != null) {
             log.printf(Locale.ROOT, "%s %s %s %d points=%d ms=%.1f%n", Request.getRemoteAddr(request),
                     request.getMethod(), route, a.status(), a.points(), nanos / 1e6);
+        }
+    }
+
+    /**
+     * A path percent-decoded as UTF-8, its {@code ;} kept (OSRM separates coordinates with it, where a
+     * servlet path would drop it as a path parameter).
+     *
+     * @throws IllegalArgumentException for a broken escape or bytes that are not UTF-8
+     */
+    static String decodePath(String raw) {
+        if (raw.indexOf('%') < 0) {
+            return raw;
+        }
+        java.io.ByteArrayOutputStream b = new java.io.ByteArrayOutputStream(raw.length());
+        for (int i = 0; i < raw.length(); i++) {
+            char c = raw.charAt(i);
+            if (c == '%') {
+                if (i + 2 >= raw.length()) {
+                    throw new IllegalArgumentException("a % escape is cut short");
+                }
+                b.write(Integer.parseInt(raw.substring(i + 1, i + 3), 16));
+                i += 2;
+            } else {
+                byte[] u = String.valueOf(c).getBytes(StandardCharsets.UTF_8);
+                b.write(u, 0, u.length);
+            }
+        }
+        try {
+            return StandardCharsets.UTF_8.newDecoder().decode(ByteBuffer.wrap(b.toByteArray())).toString();
+        } catch (java.nio.charset.CharacterCodingException e) {
+            throw new IllegalArgumentException("the path is not UTF-8", e);
         }
     }
 

@@ -107,6 +107,12 @@ public record TpParameters(int lag, double radiusM, double sigmaM, double headin
                 detourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, newTurnCostM, maxWaitS);
     }
 
+    /** The same with another GPS error σ [m] and candidate radius [m]. */
+    public TpParameters withGps(double newSigmaM, double newRadiusM) {
+        return new TpParameters(lag, newRadiusM, newSigmaM, headingWeight, betaM, uTurnPenaltyM, maxSpeedMps,
+                detourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, turnCostM, maxWaitS);
+    }
+
     /** The same with another longest wait online [s]. */
     public TpParameters withMaxWait(double newMaxWaitS) {
         return new TpParameters(lag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, maxSpeedMps,
