@@ -20,13 +20,13 @@ public final class Polyline {
     /**
      * Decodes a polyline into longitudes and latitudes [deg].
      *
-     * @return {@code [lon[], lat[]]}
+     * @return {@code [lon[], lat[]]}; null when it holds more than {@code maxPoints} points
      * @throws Malformed at a character outside 63-126, a value cut short, or an odd count of values
      */
     public static double[][] decode(String text, int precision, int maxPoints) {
         double scale = Math.pow(10, precision);
         int n = text.length();
-        double[] lon = new double[Math.min(maxPoints + 1, n / 2 + 1)];
+        double[] lon = new double[Math.min(maxPoints, n / 2 + 1)];
         double[] lat = new double[lon.length];
         int count = 0;
         long la = 0;
