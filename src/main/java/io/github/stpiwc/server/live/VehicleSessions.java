@@ -34,6 +34,8 @@ public final class VehicleSessions implements AutoCloseable {
 
     private final ServerContext ctx;
     private final Map<String, VehicleSession> sessions = new ConcurrentHashMap<>();
+    /** Sessions opened and not finished: counted, not scanned, as each new session asks it. */
+    private final java.util.concurrent.atomic.AtomicInteger live = new java.util.concurrent.atomic.AtomicInteger();
     private final ScheduledExecutorService reaper;
 
     public VehicleSessions(ServerContext ctx) {
@@ -54,13 +56,7 @@ public final class VehicleSessions implements AutoCloseable {
 
     /** Live sessions at the moment (finished ones not counted). */
     public int live() {
-        int n = 0;
-        for (VehicleSession s : sessions.values()) {
-            if (!s.finished()) {
-                n++;
-            }
-        }
-        return n;
+        return live.get();
     }
 
     HttpAnswer answer(HttpCall call) {
@@ -112,6 +108,7 @@ public final class VehicleSessions implements AutoCloseable {
             Matcher matcher = MapMatching.matcher(ctx.network(), strategy, ctx.options());
             VehicleSession fresh = new VehicleSession(id, strategy, matcher, Instant.now());
             sessions.put(id, fresh);
+            live.incrementAndGet();
             return fresh;
         }
     }
@@ -125,7 +122,7 @@ public final class VehicleSessions implements AutoCloseable {
             if (s.finished()) {
                 return HttpAnswer.json(200, SessionJson.answer(s, s.finalAnswer));
             }
-            List<MatchedPoint> rest = s.finish("DELETE");
+            List<MatchedPoint> rest = finish(s, "DELETE");
             return HttpAnswer.json(200, SessionJson.answer(s, rest), 0);
         }
     }
@@ -149,12 +146,19 @@ public final class VehicleSessions implements AutoCloseable {
         for (VehicleSession s : sessions.values()) {
             synchronized (s) {
                 if (!s.finished() && now - s.lastSeenNanos > idle) {
-                    s.finish("idle for " + ctx.limits().sessionIdle().toSeconds() + " s");
+                    finish(s, "idle for " + ctx.limits().sessionIdle().toSeconds() + " s");
                 } else if (s.finished() && now - s.finishedNanos > keep) {
                     sessions.remove(s.id, s);
                 }
             }
         }
+    }
+
+    /** Finishes a live session, under its lock. */
+    private List<MatchedPoint> finish(VehicleSession s, String by) {
+        List<MatchedPoint> rest = s.finish(by);
+        live.decrementAndGet();
+        return rest;
     }
 
     private static Strategy strategy(String code) {
@@ -176,7 +180,9 @@ public final class VehicleSessions implements AutoCloseable {
 
     /** Puts back a session read by {@link SessionStore}. */
     void put(VehicleSession s) {
-        sessions.put(s.id, s);
+        if (sessions.put(s.id, s) == null) {
+            live.incrementAndGet();
+        }
     }
 
     ServerContext context() {

@@ -51,8 +51,9 @@ final class OsrmAnswer {
             double distance = 0;
             double duration = 0;
             double fit = 0;
+            int[] at = positions(run, waypoints);
             for (int k = 0; k + 1 < waypoints.size(); k++) {
-                Leg leg = leg(matches, run, waypoints.get(k), waypoints.get(k + 1));
+                Leg leg = leg(matches, run, at[k], at[k + 1]);
                 legs.add(leg.json(q));
                 distance += leg.distanceM();
                 duration += leg.durationS();
@@ -65,11 +66,15 @@ final class OsrmAnswer {
             if (line.size() == 1) {
                 line.add(line.get(0));
             }
+            int w = 0;
             for (int i : run) {
                 double d = matches[i].distanceM() / sigmaM;
                 fit += Math.exp(-0.5 * d * d);
-                int w = waypoints.indexOf(i);
-                tracepoints[i] = tracepoint(matches[i], m, w < 0 ? null : w);
+                boolean waypoint = w < waypoints.size() && waypoints.get(w) == i;
+                tracepoints[i] = tracepoint(matches[i], m, waypoint ? w : null);
+                if (waypoint) {
+                    w++;
+                }
             }
             Map<String, Object> matching = new LinkedHashMap<>();
             matching.put("confidence", round(fit / run.size(), 6));
@@ -146,11 +151,24 @@ final class OsrmAnswer {
         return RouteLeg.directed(p.segment().index(), p.source() == p.segment().first());
     }
 
-    private Leg leg(MatchedPoint[] matches, List<Integer> run, int a, int b) {
+    /** Where in the run each waypoint stands (both in fix order). */
+    private static int[] positions(List<Integer> run, List<Integer> waypoints) {
+        int[] at = new int[waypoints.size()];
+        int k = 0;
+        for (int j = 0; j < run.size() && k < at.length; j++) {
+            if (run.get(j).equals(waypoints.get(k))) {
+                at[k++] = j;
+            }
+        }
+        return at;
+    }
+
+    /** The leg from the run's {@code ia}-th match to its {@code ib}-th. */
+    private Leg leg(MatchedPoint[] matches, List<Integer> run, int ia, int ib) {
+        int a = run.get(ia);
+        int b = run.get(ib);
         List<Integer> driven = new ArrayList<>();
         driven.add(directed(matches[a]));
-        int ia = run.indexOf(a);
-        int ib = run.indexOf(b);
         for (int k = ia + 1; k <= ib; k++) {
             for (int d : entered(matches[run.get(k - 1)], matches[run.get(k)])) {
                 driven.add(d);
