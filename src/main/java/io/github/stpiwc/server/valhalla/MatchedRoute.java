@@ -121,7 +121,13 @@ final class MatchedRoute {
     }
 
     /** Adds one part: its graph edges, its shape, and the places of its points. */
-    private void part(int[] driven, List<int[]> at, List<MatchedPoint> on) {
+    private void part(int[] whole, List<int[]> at, List<MatchedPoint> on) {
+        // a part runs from its first point's segment to its last point's (TP's legs make it so already)
+        int k0 = at.get(0)[1];
+        int[] driven = Arrays.copyOfRange(whole, k0, Math.max(k0, at.get(at.size() - 1)[1]) + 1);
+        for (int[] x : at) {
+            x[1] = Math.max(0, Math.min(driven.length - 1, x[1] - k0));
+        }
         int n = driven.length;
         int base = shape.size();
         SnappedPosition first = SnappedPosition.of(on.get(0));

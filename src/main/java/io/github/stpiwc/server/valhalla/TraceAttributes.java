@@ -26,9 +26,9 @@ import java.util.regex.Pattern;
  * trace in metres, places along an edge as fractions of it.
  *
  * <p>{@code shape_match}: {@code map_snap} matches the shape; {@code edge_walk} takes it as the
- * roads it follows: it matches it too, and the walk holds when every point lies within
- * {@link #EDGE_WALK_TOLERANCE_M} of one unbroken route (else error 443); the answer then has no
- * {@code matched_points}, as Valhalla's edge walk has none. {@code walk_or_snap} (the default)
+ * roads it follows: it matches it too, and the walk holds by Valhalla's test ({@link EdgeWalk}: the
+ * shape passes through the route's graph nodes, its lengths those of the edges), else error 443; the
+ * answer then has no {@code matched_points}, as Valhalla's edge walk has none. {@code walk_or_snap} (the default)
  * answers as {@code edge_walk} when the walk holds, else as {@code map_snap}.
  *
  * <p>{@code trace_options}: {@code search_radius} is TP's candidate radius, widened to
@@ -40,8 +40,6 @@ import java.util.regex.Pattern;
  */
 public final class TraceAttributes {
 
-    /** How far a point of an edge walk may lie from the roads it follows [m]. */
-    static final double EDGE_WALK_TOLERANCE_M = 1.0;
     /** The least candidate radius and σ TP is given, whatever the request says [m]. */
     static final double MIN_RADIUS_M = 1.0;
 
@@ -71,7 +69,7 @@ public final class TraceAttributes {
                     ValhallaError.MAP_MATCH_FAILED, ": " + req.shapeMatch().json
                             + " algorithm failed to snap the shape points to the correct shape.");
         }
-        boolean walked = req.shapeMatch() != ShapeMatch.MAP_SNAP && walks(route, fixes.size());
+        boolean walked = req.shapeMatch() != ShapeMatch.MAP_SNAP && EdgeWalk.holds(route, fixes);
         if (req.shapeMatch() == ShapeMatch.EDGE_WALK && !walked) {
             throw walkFailed();
         }
@@ -143,17 +141,6 @@ public final class TraceAttributes {
             own.add(new GpsFix(own.size(), f.time(), f.latDeg(), f.lonDeg(), f.speedMps(), f.line()));
         }
         return new Trajectory(null, "trace_attributes", own, 0, "", List.of());
-    }
-
-    /** Whether the shape follows the route: one unbroken part, every point on it within the tolerance. */
-    private static boolean walks(MatchedRoute route, int points) {
-        for (int i = 0; i < points; i++) {
-            MatchedRoute.Placed p = route.placed(i);
-            if (p == null || p.endsPart() || p.startsPart() || p.distanceM() > EDGE_WALK_TOLERANCE_M) {
-                return false;
-            }
-        }
-        return true;
     }
 
     /**
