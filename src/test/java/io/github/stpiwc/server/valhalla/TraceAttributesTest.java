@@ -166,7 +166,21 @@ class TraceAttributesTest {
         assertEquals(400, a.status());
         assertEquals(443, a.body().get("error_code").asInt());
         raw.put("shape_match", "walk_or_snap");
-        assertTrue(ok(raw).has("matched_points"), "a raw GPS trace falls back to map matching");
+        assertTrue(ok(raw).has("matched_points"), "a raw GPS trace through a junction falls back to map matching");
+    }
+
+    @Test
+    void aFewFixesOnOneEdgeWalkItAsInValhalla() {
+        ArrayNode all = tripShape(true);
+        ArrayNode five = HttpAnswer.JSON.createArrayNode();
+        for (int i = 0; i < 5; i++) {
+            five.add(all.get(i));
+        }
+        JsonNode a = ok(request(five));
+        assertFalse(a.has("matched_points"), "no graph node to pass, the lengths agree: the walk holds");
+        assertEquals(1, a.get("edges").size());
+        five.add(all.get(5));
+        assertTrue(ok(request(five)).has("matched_points"), "the sixth crosses a junction no fix lies on");
     }
 
     @Test
