@@ -24,11 +24,11 @@ record Bbox(double minLon, double minLat, double maxLon, double maxLat) {
      */
     static Bbox parse(String text) {
         if (text == null || text.isBlank()) {
-            throw Problems.badRequest("bbox is missing: give bbox=minLon,minLat,maxLon,maxLat in degrees");
+            throw Problems.badRequest(Problems.INVALID_QUERY, "bbox is missing: give bbox=minLon,minLat,maxLon,maxLat in degrees");
         }
         String[] parts = text.split(",", -1);
         if (parts.length != 4) {
-            throw Problems.badRequest("bbox must be four numbers minLon,minLat,maxLon,maxLat, got " + parts.length
+            throw Problems.badRequest(Problems.INVALID_QUERY, "bbox must be four numbers minLon,minLat,maxLon,maxLat, got " + parts.length
                     + " value" + (parts.length == 1 ? "" : "s") + " in " + quote(text));
         }
         String[] names = {"minLon", "minLat", "maxLon", "maxLat"};
@@ -37,20 +37,20 @@ record Bbox(double minLon, double minLat, double maxLon, double maxLat) {
             try {
                 v[i] = Double.parseDouble(parts[i].trim());
             } catch (NumberFormatException e) {
-                throw Problems.badRequest("bbox " + names[i] + " is not a number: " + quote(parts[i]));
+                throw Problems.badRequest(Problems.INVALID_QUERY, "bbox " + names[i] + " is not a number: " + quote(parts[i]));
             }
             double limit = i % 2 == 0 ? 180 : 90;
             if (!(Math.abs(v[i]) <= limit)) {
-                throw Problems.badRequest("bbox " + names[i] + " " + parts[i].trim() + " is outside -" + (int) limit
+                throw Problems.badRequest(Problems.INVALID_QUERY, "bbox " + names[i] + " " + parts[i].trim() + " is outside -" + (int) limit
                         + " .. " + (int) limit + " degrees");
             }
         }
         if (v[0] > v[2]) {
-            throw Problems.badRequest(String.format(Locale.ROOT,
+            throw Problems.badRequest(Problems.INVALID_QUERY, String.format(Locale.ROOT,
                     "bbox minLon %s is east of maxLon %s: give the west edge first", parts[0].trim(), parts[2].trim()));
         }
         if (v[1] > v[3]) {
-            throw Problems.badRequest(String.format(Locale.ROOT,
+            throw Problems.badRequest(Problems.INVALID_QUERY, String.format(Locale.ROOT,
                     "bbox minLat %s is north of maxLat %s: give the south edge first", parts[1].trim(),
                     parts[3].trim()));
         }

@@ -86,7 +86,7 @@ final class MapRoads {
             }
         });
         if (count[0] > maxSegments) {
-            throw Problems.badRequest("the box holds " + count[0] + " road segments, more than the " + maxSegments
+            throw Problems.badRequest(Problems.TOO_BIG, "the box holds " + count[0] + " road segments, more than the " + maxSegments
                     + " one answer carries: zoom in (ask for a smaller bbox)",
                     Map.of("segments", count[0], "max_segments", maxSegments));
         }

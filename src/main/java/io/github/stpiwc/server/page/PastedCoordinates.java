@@ -31,23 +31,23 @@ final class PastedCoordinates {
             }
             String[] parts = line.split("\\s*[,;\\t]\\s*|\\s+");
             if (parts.length != 2) {
-                throw Problems.badRequest(name + ":" + (i + 1) + ": " + parts.length + " values, not two: give one "
+                throw Problems.badRequest(Problems.INVALID_INPUT, name + ":" + (i + 1) + ": " + parts.length + " values, not two: give one "
                         + "fix a line as lon,lat (longitude first, degrees)");
             }
             double lon = number(name, i + 1, parts[0], "longitude");
             double lat = number(name, i + 1, parts[1], "latitude");
             if (!(Math.abs(lon) <= 180)) {
-                throw Problems.badRequest(name + ":" + (i + 1) + ": longitude " + parts[0] + " is outside -180 .. 180");
+                throw Problems.badRequest(Problems.INVALID_INPUT, name + ":" + (i + 1) + ": longitude " + parts[0] + " is outside -180 .. 180");
             }
             if (!(Math.abs(lat) <= 90)) {
-                throw Problems.badRequest(name + ":" + (i + 1) + ": latitude " + parts[1] + " is outside -90 .. 90"
+                throw Problems.badRequest(Problems.INVALID_INPUT, name + ":" + (i + 1) + ": latitude " + parts[1] + " is outside -90 .. 90"
                         + " (lon,lat: longitude first)");
             }
             csv.append(String.format(Locale.ROOT, "%s,%s%n", Double.toString(lon), Double.toString(lat)));
             fixes++;
         }
         if (fixes == 0) {
-            throw Problems.badRequest(name + ": no coordinates: give one fix a line as lon,lat");
+            throw Problems.badRequest(Problems.INVALID_INPUT, name + ": no coordinates: give one fix a line as lon,lat");
         }
         return csv.toString();
     }
@@ -57,7 +57,7 @@ final class PastedCoordinates {
             return Double.parseDouble(text);
         } catch (NumberFormatException e) {
             String shown = text.length() > 40 ? text.substring(0, 40) + "..." : text;
-            throw Problems.badRequest(name + ":" + line + ": " + what + " '" + shown.replaceAll("\\p{Cntrl}", "?")
+            throw Problems.badRequest(Problems.INVALID_INPUT, name + ":" + line + ": " + what + " '" + shown.replaceAll("\\p{Cntrl}", "?")
                     + "' is not a number");
         }
     }

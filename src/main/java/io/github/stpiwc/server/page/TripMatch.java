@@ -50,13 +50,13 @@ final class TripMatch {
         String name = fileName(call.param("name"));
         byte[] body = call.body();
         if (body.length == 0) {
-            throw Problems.badRequest("the request has no body: send a trip file (CSV or GPX) or lon,lat lines");
+            throw Problems.badRequest(Problems.INVALID_INPUT, "the request has no body: send a trip file (CSV or GPX) or lon,lat lines");
         }
         String input = call.param("input") == null ? "file" : call.param("input").toLowerCase(Locale.ROOT);
         if (input.equals("coordinates")) {
             body = PastedCoordinates.toCsv(name, call.bodyText()).getBytes(StandardCharsets.UTF_8);
         } else if (!input.equals("file")) {
-            throw Problems.badRequest("input must be file or coordinates, got '" + shorten(input) + "'");
+            throw Problems.badRequest(Problems.INVALID_QUERY, "input must be file or coordinates, got '" + shorten(input) + "'");
         }
         Trajectory trip = read(body, name, tripOptions(call.param("skip_bad_rows")));
         MatchOptions options = ctx.options();
@@ -68,7 +68,7 @@ final class TripMatch {
         try {
             result = MapMatching.match(ctx.network(), trip, strategy, options);
         } catch (TripTooShortException e) {
-            throw Problems.badRequest(e.getMessage());
+            throw Problems.badRequest(Problems.INVALID_INPUT, e.getMessage());
         }
         double ms = (System.nanoTime() - start) / 1e6;
         return HttpAnswer.json(200, MatchJson.of(ctx.network(), trip, result, ms), result.points().size())
@@ -80,16 +80,16 @@ final class TripMatch {
         try {
             all = MapMatching.readTrips(new ByteArrayInputStream(body), name, trips);
         } catch (InputException e) {
-            throw Problems.badRequest(e.messageWithRemedy(remedy(e.remedy())));
+            throw Problems.badRequest(Problems.INVALID_INPUT, e.messageWithRemedy(remedy(e.remedy())));
         }
         if (all.size() != 1) {
-            throw Problems.badRequest(name + ": holds " + all.size() + " trips (a trip column or several GPX "
+            throw Problems.badRequest(Problems.INVALID_INPUT, name + ": holds " + all.size() + " trips (a trip column or several GPX "
                     + "tracks): send one at a time");
         }
         Trajectory trip = all.get(0);
         int max = ctx.limits().maxPoints();
         if (trip.size() > max) {
-            throw Problems.badRequest(name + ": " + trip.size() + " fixes, more than the " + max
+            throw Problems.badRequest(Problems.TOO_BIG, name + ": " + trip.size() + " fixes, more than the " + max
                     + " this server matches in one request: split the trip");
         }
         return trip;
@@ -110,7 +110,7 @@ final class TripMatch {
             return t;
         }
         if (!skip.equalsIgnoreCase("true")) {
-            throw Problems.badRequest("skip_bad_rows must be true or false, got '" + shorten(skip) + "'");
+            throw Problems.badRequest(Problems.INVALID_QUERY, "skip_bad_rows must be true or false, got '" + shorten(skip) + "'");
         }
         return new TripOptions(t.speedUnit(), true, t.zone(), t.epochUnit(), t.columns());
     }
@@ -125,7 +125,7 @@ final class TripMatch {
                 return s;
             }
         }
-        throw Problems.badRequest("unknown variant '" + shorten(variant) + "': choose one of TP, S0, GV, AV, iwc, "
+        throw Problems.badRequest(Problems.INVALID_QUERY, "unknown variant '" + shorten(variant) + "': choose one of TP, S0, GV, AV, iwc, "
                 + "nearest");
     }
 

@@ -34,6 +34,12 @@
   }
   function showError(message) {
     errorEl.textContent = message;
+    if (message.includes('skip_bad_rows=true')) {
+      const hint = document.createElement('span');
+      hint.className = 'hint';
+      hint.textContent = ' Tick \u201cskip unreadable rows\u201d and drop the file again to skip such rows.';
+      errorEl.appendChild(hint);
+    }
     errorEl.hidden = false;
     setStatus('error', 'Not matched: see the message below.', { error: message });
   }
@@ -44,8 +50,9 @@
     let body = null;
     try { body = await r.json(); } catch (e) { body = null; }
     if (!r.ok) {
-      const err = new Error(body && body.error ? body.error : 'the server answered HTTP ' + r.status);
+      const err = new Error(body && body.message ? body.message : 'the server answered HTTP ' + r.status);
       err.status = r.status;
+      err.body = body;
       throw err;
     }
     if (body === null) throw new Error('the server answered no JSON');
@@ -63,7 +70,7 @@
   }
   function fit(box) {  // box: [minLon, minLat, maxLon, maxLat]
     const x0 = st.frame.x(box[0]), x1 = st.frame.x(box[2]), y0 = st.frame.y(box[3]), y1 = st.frame.y(box[1]);
-    const w = Math.max(x1 - x0, (y1 - y0) * aspect(), 50) * 1.12;
+    const w = Math.max(x1 - x0, (y1 - y0) * aspect(), 300) * 1.3;
     setView((x0 + x1) / 2, (y0 + y1) / 2, w);
   }
   function viewBox(pad) {
@@ -101,10 +108,25 @@
     for (let i = 3; i >= 0; i--) if (d[i].length) el('path', { class: 'road-' + i, d: d[i].join('') }, g);
   }
   const inside = (a, b) => a && b && b[0] >= a[0] && b[1] >= a[1] && b[2] <= a[2] && b[3] <= a[3];
+  // the segments a box would hold were the map's roads spread evenly over the map's box
+  function estimate(box) {
+    const m = st.info && st.info.bbox;
+    if (!m) return 0;
+    const w = Math.max(0, Math.min(box[2], m[2]) - Math.max(box[0], m[0]));
+    const h = Math.max(0, Math.min(box[3], m[3]) - Math.max(box[1], m[1]));
+    const area = (m[2] - m[0]) * (m[3] - m[1]);
+    return area > 0 ? st.info.segments * w * h / area : st.info.segments;
+  }
   async function roadsForView(first) {
     const box = viewBox(first ? 0.05 : 0.25);
     if (!first && inside(st.roadsBox, viewBox(0))) return null;
-    const seq = ++st.roadsSeq, note = $('roads-note');
+    const seq = ++st.roadsSeq, note = $('roads-note'), guess = estimate(box);
+    if (st.info && guess > st.info.max_segments) {  // not asked: the server would refuse it
+      st.tooMany = guess;
+      note.textContent = 'Zoom in to draw the roads: the view holds about ' + fmt(guess, 0)
+        + ' road segments, more than the ' + fmt(st.info.max_segments, 0) + ' one answer carries.';
+      return null;
+    }
     try {
       const geo = await getJson('/v1/roads?bbox=' + box.map((v) => v.toFixed(6)).join(','));
       if (seq !== st.roadsSeq) return null;
@@ -113,6 +135,7 @@
       note.textContent = fmt(geo.segments, 0) + ' road segments drawn.';
       return geo.segments;
     } catch (e) {
+      st.tooMany = e.body && e.body.code === 'TooBig' ? e.body.segments : 0;
       if (seq === st.roadsSeq) note.textContent = 'Roads not redrawn: ' + e.message;
       return null;
     }
@@ -313,8 +336,14 @@
         fit(b);
         el('rect', { class: 'extent', x: st.frame.x(b[0]), y: st.frame.y(b[3]), width: st.frame.x(b[2]) - st.frame.x(b[0]),
           height: st.frame.y(b[1]) - st.frame.y(b[3]) }, $('layer-extent'));
-        clearTimeout(st.roadsTimer);
-        if (info.segments <= info.max_segments) await roadsForView(true);
+        // a map with more roads than one answer carries starts zoomed in on its centre, to a box
+        // that would hold 40 % of that bound were its roads spread evenly
+        for (let i = 0; i < 4 && !st.answer; i++) {
+          const guess = estimate(viewBox(0.05));
+          if (guess > 0.4 * info.max_segments) zoom(Math.sqrt(guess / (0.4 * info.max_segments)));
+          clearTimeout(st.roadsTimer);
+          if (await roadsForView(true) !== null || !st.tooMany) break;
+        }
       }
       if (!st.answer && statusEl.dataset.state === 'loading') {
         setStatus('ready', 'Ready: drop a trip file, choose one, or paste coordinates.', { segments: info.segments });

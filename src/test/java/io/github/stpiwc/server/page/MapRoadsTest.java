@@ -78,10 +78,11 @@ class MapRoadsTest {
         HttpAnswer a = Andorra.get(small, "/v1/roads", "bbox", BOX[0] + "," + BOX[1] + "," + BOX[2] + "," + BOX[3]);
         assertEquals(400, a.status());
         JsonNode e = Andorra.json(a);
-        assertTrue(e.get("error").asText().contains("more than the 100"), e.toString());
-        assertTrue(e.get("error").asText().contains("zoom in"), e.toString());
+        assertTrue(e.get("message").asText().contains("more than the 100"), e.toString());
+        assertTrue(e.get("message").asText().contains("zoom in"), e.toString());
         assertTrue(e.get("segments").asInt() > 100);
         assertEquals(100, e.get("max_segments").asInt());
+        assertEquals("TooBig", e.get("code").asText());
     }
 
     @Test
@@ -91,7 +92,7 @@ class MapRoadsTest {
         HttpAnswer a = Andorra.get(page, "/v1/roads", "bbox", "-180,-90,180,90");
         assertEquals(400, a.status());
         assertEquals(segments, Andorra.json(a).get("segments").asInt());
-        assertTrue(Andorra.json(a).get("error").asText().contains("more than the 20000"));
+        assertTrue(Andorra.json(a).get("message").asText().contains("more than the 20000"));
     }
 
     @Test
@@ -114,15 +115,16 @@ class MapRoadsTest {
     void aBadBoxIsRefusedNamingTheProblem(String bbox, String message) {
         HttpAnswer a = Andorra.get(page, "/v1/roads", "bbox", bbox);
         assertEquals(400, a.status());
-        String error = Andorra.json(a).get("error").asText();
+        String error = Andorra.json(a).get("message").asText();
         assertTrue(error.contains(message), error);
+        assertEquals("InvalidQuery", Andorra.json(a).get("code").asText());
     }
 
     @Test
     void aMissingBoxIsRefused() {
         HttpAnswer a = Andorra.get(page, "/v1/roads");
         assertEquals(400, a.status());
-        assertTrue(Andorra.json(a).get("error").asText().startsWith("bbox is missing"));
+        assertTrue(Andorra.json(a).get("message").asText().startsWith("bbox is missing"));
     }
 
     private static boolean meetsBox(RoadEdge e) {

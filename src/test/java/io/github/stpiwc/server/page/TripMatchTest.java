@@ -147,6 +147,7 @@ class TripMatchTest {
             expected = e.messageWithRemedy(" (or skip bad rows: skip_bad_rows=true)");
         }
         assertEquals(expected, error(a));
+        assertEquals("InvalidInput", Andorra.json(a).get("code").asText());
         assertTrue(error(a).startsWith("bad.csv:3: "), "the file's name, never the client's path: " + error(a));
         assertFalse(new String(a.body(), StandardCharsets.UTF_8).contains("Exception"));
         HttpAnswer skipped = Andorra.post(page, "/v1/trips/match", bad, "skip_bad_rows", "true");
@@ -180,6 +181,7 @@ class TripMatchTest {
         assertEquals(400, a.status());
         assertEquals("andorra_trip.csv: 21 fixes, more than the 5 this server matches in one request: split the trip",
                 error(a));
+        assertEquals("TooBig", Andorra.json(a).get("code").asText());
     }
 
     @Test
@@ -209,6 +211,6 @@ class TripMatchTest {
 
     private static String error(HttpAnswer a) {
         assertEquals(400, a.status(), new String(a.body(), StandardCharsets.UTF_8));
-        return Andorra.json(a).get("error").asText();
+        return Andorra.json(a).get("message").asText();
     }
 }
