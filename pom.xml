@@ -25,7 +25,7 @@
     <osmpbf.version>1.6.0</osmpbf.version>
     <junit.version>5.14.2</junit.version>
     <!-- JUnit tags the default test run leaves out; the browser, kafka and cluster profiles run only their tests -->
-    <test.excludedGroups>browser,kafka,cluster</test.excludedGroups>
+    <test.excludedGroups>browser,kafka,cluster,valhalla,osrm</test.excludedGroups>
     <test.groups></test.groups>
     <jazzer.version>0.30.0</jazzer.version>
     <archunit.version>1.5.1</archunit.version>
@@ -372,6 +372,14 @@
         <test.excludedGroups></test.excludedGroups>
       </properties>
     </profile>
+    <!-- mvn -Pvalhalla test: /trace_attributes side by side with pyvalhalla 3.9.1 (.ci/run installs it) -->
+    <profile>
+      <id>valhalla</id>
+      <properties>
+        <test.groups>valhalla</test.groups>
+        <test.excludedGroups></test.excludedGroups>
+      </properties>
+    </profile>
     <!-- mvn -Pkafka test: the fleet job against a real Kafka broker started in the test JVM (KRaft, 127.0.0.1) -->
     <profile>
       <id>kafka</id>
@@ -386,7 +394,7 @@
       <id>cluster</id>
       <properties>
         <test.groups>cluster</test.groups>
-        <test.excludedGroups>browser,kafka</test.excludedGroups>
+        <test.excludedGroups>browser,kafka,valhalla,osrm</test.excludedGroups>
       </properties>
       <build>
         <plugins>

@@ -1,5 +1,6 @@
 package io.github.stpiwc.server.osrm;
 
+import io.github.stpiwc.server.Polyline;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;

@@ -1,5 +1,6 @@
 package io.github.stpiwc.server.osrm;
 
+import io.github.stpiwc.server.Polyline;
 import com.fasterxml.jackson.databind.JsonNode;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.server.Answers;

@@ -5,6 +5,8 @@ import io.github.stpiwc.server.ServerContext;
 import io.github.stpiwc.server.live.SessionStore;
 import io.github.stpiwc.server.live.VehicleSessions;
 import io.github.stpiwc.server.osrm.OsrmMatch;
+import io.github.stpiwc.server.page.MatchPage;
+import io.github.stpiwc.server.valhalla.TraceAttributes;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -41,6 +43,8 @@ public final class Routes {
         List<Endpoint> e = new ArrayList<>();
         e.add(OsrmMatch.endpoint(ctx));
         e.add(sessions.endpoint());
+        e.add(TraceAttributes.endpoint(ctx));
+        e.addAll(MatchPage.endpoints(ctx));
         return new Routes(e, sessions, dir, restored);
     }
 

@@ -1,44 +1,28 @@
 package io.github.stpiwc.server.valhalla;
 
+import io.github.stpiwc.server.Polyline;
 import java.util.ArrayList;
 import java.util.List;
 
 /**
- * Google's encoded polyline at Valhalla's precision, 6 decimals (1e-6 deg), latitude before
- * longitude in each pair.
+ * The encoded polyline at Valhalla's precision, 6 decimals (1e-6 deg), with points as Valhalla's
+ * code here holds them, {@code {lat, lon}}: {@link Polyline} in that form.
  */
 final class Polyline6 {
-
-    private static final double SCALE = 1e6;
 
     private Polyline6() {
     }
 
-    /**
-     * The polyline of points, each {@code {lat, lon}} [deg], rounded to 1e-6 deg.
-     */
+    /** The polyline of points, each {@code {lat, lon}} [deg], rounded to 1e-6 deg. */
     static String encode(List<double[]> latLon) {
-        StringBuilder out = new StringBuilder(latLon.size() * 8);
-        long lastLat = 0;
-        long lastLon = 0;
-        for (double[] p : latLon) {
-            long lat = Math.round(p[0] * SCALE);
-            long lon = Math.round(p[1] * SCALE);
-            put(out, lat - lastLat);
-            put(out, lon - lastLon);
-            lastLat = lat;
-            lastLon = lon;
+        int n = latLon.size();
+        double[] lon = new double[n];
+        double[] lat = new double[n];
+        for (int i = 0; i < n; i++) {
+            lat[i] = latLon.get(i)[0];
+            lon[i] = latLon.get(i)[1];
         }
-        return out.toString();
-    }
-
-    private static void put(StringBuilder out, long delta) {
-        long v = delta < 0 ? ~(delta << 1) : delta << 1;
-        while (v >= 0x20) {
-            out.append((char) ((0x20 | (v & 0x1f)) + 63));
-            v >>= 5;
-        }
-        out.append((char) (v + 63));
+        return Polyline.encode(lon, lat, n, 6);
     }
 
     /**
@@ -48,38 +32,11 @@ final class Polyline6 {
      *                                  '~') or the text ends inside a number or a pair
      */
     static List<double[]> decode(String text) {
-        List<double[]> out = new ArrayList<>(text.length() / 6 + 1);
-        int[] at = {0};
-        long lat = 0;
-        long lon = 0;
-        while (at[0] < text.length()) {
-            lat += next(text, at);
-            if (at[0] >= text.length()) {
-                throw new IllegalArgumentException("the polyline ends inside a pair at " + at[0]);
-            }
-            lon += next(text, at);
-            out.add(new double[] {lat / SCALE, lon / SCALE});
+        double[][] d = Polyline.decode(text, 6, Integer.MAX_VALUE);
+        List<double[]> out = new ArrayList<>(d[0].length);
+        for (int i = 0; i < d[0].length; i++) {
+            out.add(new double[] {d[1][i], d[0][i]});
         }
         return out;
-    }
-
-    private static long next(String text, int[] at) {
-        long v = 0;
-        int shift = 0;
-        while (true) {
-            if (at[0] >= text.length()) {
-                throw new IllegalArgumentException("the polyline ends inside a number at " + at[0]);
-            }
-            int c = text.charAt(at[0]++) - 63;
-            if (c < 0 || c > 63 || shift > 60) {
-                throw new IllegalArgumentException("not a polyline character at " + (at[0] - 1));
-            }
-            v |= (long) (c & 0x1f) << shift;
-            shift += 5;
-            if (c < 0x20) {
-                break;
-            }
-        }
-        return (v & 1) != 0 ? ~(v >> 1) : v >> 1;
     }
 }

@@ -1,5 +1,6 @@
 package io.github.stpiwc.server.osrm;
 
+import io.github.stpiwc.server.Polyline;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;

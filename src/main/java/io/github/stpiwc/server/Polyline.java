@@ -1,4 +1,4 @@
-package io.github.stpiwc.server.osrm;
+package io.github.stpiwc.server;
 
 /**
  * Google's encoded polyline, as OSRM reads and writes coordinates: latitude then longitude, each the

@@ -1,4 +1,4 @@
-package io.github.stpiwc.server.osrm;
+package io.github.stpiwc.server;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
