@@ -179,8 +179,8 @@ final class OsrmRequests {
         if (text.startsWith("polyline(") || text.startsWith("polyline6(")) {
             int precision = text.startsWith("polyline6(") ? 6 : 5;
             int open = text.indexOf('(');
-            if (!text.endsWith(")")) {
-                throw OsrmErrors.invalidQuery("Query string malformed: polyline( is not closed by )");
+            if (!text.endsWith(")") || text.length() == open + 2) {
+                throw OsrmErrors.invalidQuery("Query string malformed: polyline( is not closed by ), or holds nothing");
             }
             double[][] d;
             try {
