@@ -24,8 +24,8 @@
     <!-- the PBF format's own protobuf messages (OSM's osmpbf); PbfReader says why this one -->
     <osmpbf.version>1.6.0</osmpbf.version>
     <junit.version>5.14.2</junit.version>
-    <!-- JUnit tags the default test run leaves out; the browser, kafka and cluster profiles run only their tests -->
-    <test.excludedGroups>browser,kafka,cluster</test.excludedGroups>
+    <!-- JUnit tags the default test run leaves out; the browser, kafka, cluster and osrm profiles run only their tests -->
+    <test.excludedGroups>browser,kafka,cluster,osrm</test.excludedGroups>
     <test.groups></test.groups>
     <jazzer.version>0.30.0</jazzer.version>
     <archunit.version>1.5.1</archunit.version>
@@ -377,6 +377,15 @@
       <id>kafka</id>
       <properties>
         <test.groups>kafka</test.groups>
+        <test.excludedGroups></test.excludedGroups>
+      </properties>
+    </profile>
+    <!-- mvn -Posrm test: our /match/v1 side by side with the real osrm-routed (after bash .ci/osrm-setup, with
+         -Dosrm.routed=PATH -Dosrm.python=PATH as it prints) -->
+    <profile>
+      <id>osrm</id>
+      <properties>
+        <test.groups>osrm</test.groups>
         <test.excludedGroups></test.excludedGroups>
       </properties>
     </profile>
