@@ -24,7 +24,7 @@
     <!-- the PBF format's own protobuf messages (OSM's osmpbf); PbfReader says why this one -->
     <osmpbf.version>1.6.0</osmpbf.version>
     <junit.version>5.14.2</junit.version>
-    <!-- JUnit tags the default test run leaves out; the browser, kafka and cluster profiles run only their tests -->
+    <!-- JUnit tags the default test run leaves out; the browser, kafka, cluster, valhalla and osrm profiles run only their tests -->
     <test.excludedGroups>browser,kafka,cluster,valhalla,osrm</test.excludedGroups>
     <test.groups></test.groups>
     <jazzer.version>0.30.0</jazzer.version>
@@ -385,6 +385,15 @@
       <id>kafka</id>
       <properties>
         <test.groups>kafka</test.groups>
+        <test.excludedGroups></test.excludedGroups>
+      </properties>
+    </profile>
+    <!-- mvn -Posrm test: our /match/v1 side by side with the real osrm-routed (after bash .ci/osrm-setup, with
+         -Dosrm.routed=PATH -Dosrm.python=PATH as it prints) -->
+    <profile>
+      <id>osrm</id>
+      <properties>
+        <test.groups>osrm</test.groups>
         <test.excludedGroups></test.excludedGroups>
       </properties>
     </profile>
