@@ -201,10 +201,17 @@ public final class MatchServer implements AutoCloseable {
                         + ": see GET / for the page, /match/v1/driving/..., /trace_attributes, /v1/vehicles/ID/fixes"));
                 return true;
             }
-            if (!endpoint.methods().contains(method)) {
+            if (method.equals("OPTIONS")) {
+                send(request, response, callback, endpoint.name(), t0, new HttpAnswer(204, "text/plain", new byte[0],
+                        Map.of("Allow", allowed(endpoint)), 0));
+                return true;
+            }
+            // HEAD is GET's answer without its body (Jetty sends the headers only)
+            String asked = method.equals("HEAD") ? "GET" : method;
+            if (!endpoint.methods().contains(asked)) {
                 send(request, response, callback, endpoint.name(), t0, Answers.error(405, "InvalidMethod",
                         method + " is not taken here; take " + String.join(" or ", endpoint.methods().stream().sorted()
-                                .toList())).withHeader("Allow", String.join(", ", endpoint.methods())));
+                                .toList())).withHeader("Allow", allowed(endpoint)));
                 return true;
             }
             long declared = request.getLength();
@@ -220,7 +227,7 @@ public final class MatchServer implements AutoCloseable {
                             send(request, response, callback, chosen.name(), t0, unread(failure));
                             return;
                         }
-                        HttpCall call = new HttpCall(method, path, uri.getPath(), query, body,
+                        HttpCall call = new HttpCall(asked, path, uri.getPath(), query, body,
                                 contentType.equals("null") ? "" : contentType);
                         queue(request, response, callback, chosen, call, t0);
                     });
@@ -244,6 +251,15 @@ public final class MatchServer implements AutoCloseable {
             send(request, response, callback, endpoint.name(), t0, busy("every matching thread is busy and "
                     + limits.queue() + " requests wait"));
         }
+    }
+
+    private static String allowed(Endpoint e) {
+        List<String> m = new ArrayList<>(e.methods().stream().sorted().toList());
+        if (m.contains("GET")) {
+            m.add("HEAD");
+        }
+        m.add("OPTIONS");
+        return String.join(", ", m);
     }
 
     private static HttpAnswer busy(String why) {
@@ -317,8 +333,10 @@ public final class MatchServer implements AutoCloseable {
         if (raw == null || raw.isEmpty()) {
             return out;
         }
-        for (String pair : raw.split("&")) {
+        for (String pair : raw.split("&", -1)) {
             if (pair.isEmpty()) {
+                // kept as an empty name: OSRM calls "a=1&" malformed, an endpoint may too
+                out.computeIfAbsent("", x -> new ArrayList<>()).add("");
                 continue;
             }
             int eq = pair.indexOf('=');

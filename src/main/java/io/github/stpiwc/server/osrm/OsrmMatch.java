@@ -70,7 +70,7 @@ public final class OsrmMatch {
             }
         }
         if (matched == 0) {
-            if (noRoadNear(q, options)) {
+            if (noRoadNear(q, kept, options)) {
                 throw OsrmErrors.noSegment("Could not find a matching segment for any coordinate: none lies within "
                         + Math.round(options.tp().radiusM()) + " m of a road of the map");
             }
@@ -80,13 +80,17 @@ public final class OsrmMatch {
                 matched);
     }
 
-    /** The fixes kept: all, or with {@code tidy} those at least {@link #TIDY_M} from the last kept. */
+    /**
+     * The fixes kept: all, or with {@code tidy} those at least {@link #TIDY_M} from the last kept; a fix
+     * whose radius is at most 0 is searched nowhere, so it is left out (OSRM gives it no tracepoint).
+     */
     private static boolean[] kept(OsrmQuery q) {
         boolean[] kept = new boolean[q.size()];
         int last = -1;
         for (int i = 0; i < q.size(); i++) {
-            kept[i] = !q.tidy() || last < 0 || i == q.size() - 1
-                    || LocalFrame.distanceM(q.lat()[last], q.lon()[last], q.lat()[i], q.lon()[i]) >= TIDY_M;
+            boolean searched = q.radiuses() == null || !(q.radiuses()[i] <= 0);
+            kept[i] = searched && (!q.tidy() || last < 0 || i == q.size() - 1
+                    || LocalFrame.distanceM(q.lat()[last], q.lon()[last], q.lat()[i], q.lon()[i]) >= TIDY_M);
             if (kept[i]) {
                 last = i;
             }
@@ -139,7 +143,7 @@ public final class OsrmMatch {
     private MatchOptions options(OsrmQuery q) {
         TpParameters tp = ctx.options().tp().withLag(TpParameters.FULL_LAG);
         if (q.radiuses() != null) {
-            double[] r = Arrays.stream(q.radiuses()).filter(x -> !Double.isNaN(x)).sorted().toArray();
+            double[] r = Arrays.stream(q.radiuses()).filter(x -> x > 0).sorted().toArray();
             if (r.length > 0) {
                 double sigma = Math.max(1, r[r.length / 2]);
                 tp = tp.withGps(sigma, Math.max(tp.radiusM(), Math.min(3 * r[r.length - 1], 500)));
@@ -148,8 +152,11 @@ public final class OsrmMatch {
         return ctx.options().withTp(tp);
     }
 
-    private boolean noRoadNear(OsrmQuery q, MatchOptions options) {
+    private boolean noRoadNear(OsrmQuery q, boolean[] kept, MatchOptions options) {
         for (int i = 0; i < q.size(); i++) {
+            if (!kept[i] && q.radiuses() != null && q.radiuses()[i] <= 0) {
+                continue;
+            }
             var near = ctx.network().nearest(q.lat()[i], q.lon()[i], options.tp().radiusM());
             if (near != null && near.distanceM() <= options.tp().radiusM()) {
                 return false;

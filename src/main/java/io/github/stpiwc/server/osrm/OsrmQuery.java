@@ -10,8 +10,9 @@ import java.util.Set;
  * @param lon         longitudes of the trace [deg]
  * @param lat         latitudes of the trace [deg]
  * @param timestamps  UNIX time of each fix [s]; {@code null} when not given
- * @param radiuses    the GPS accuracy stated for each fix [m] ({@code NaN} for OSRM's default); {@code null}
- *                    when not given
+ * @param radiuses    the GPS accuracy stated for each fix [m] ({@code NaN} for the default, as an
+ *                    empty or {@code unlimited} one; at most 0, as OSRM, leaves the fix unmatched);
+ *                    {@code null} when not given
  * @param splitGaps   {@code gaps=split}: a trace is cut where two fixes are more than
  *                    {@link OsrmMatch#GAP_S} apart; {@code gaps=ignore}: never
  * @param tidy        whether fixes that bring nothing new (closer than {@link OsrmMatch#TIDY_M} to the

@@ -26,7 +26,7 @@ import java.util.regex.Pattern;
  */
 final class OsrmRequests {
 
-    static final Pattern PATH = Pattern.compile("/match/(v[^/]*)/([^/]+)(?:/(.*))?");
+    static final Pattern PATH = Pattern.compile("/match/(v[^/]*)/([^/]*)(?:/(.*))?");
     private static final Pattern NUMBER = Pattern.compile("-?(\\d{1,12}(\\.\\d{0,20})?|\\.\\d{1,20})");
     /** Options OSRM has that we cannot honour: refused by name. */
     private static final Set<String> NOT_HONOURED = Set.of("bearings", "approaches", "exclude", "snapping", "hints",
@@ -45,6 +45,9 @@ final class OsrmRequests {
         Matcher m = PATH.matcher(call.path());
         if (!m.matches()) {
             throw OsrmErrors.invalidUrl("URL string malformed: expected /match/v1/{profile}/{coordinates}");
+        }
+        if (m.group(2).isEmpty()) {
+            throw OsrmErrors.invalidUrl("URL string malformed: no profile after /match/v1/");
         }
         if (!m.group(1).equals("v1")) {
             throw OsrmErrors.fail("InvalidVersion", "Service match not found! (version " + Answers.quote(m.group(1))
@@ -66,6 +69,9 @@ final class OsrmRequests {
             coordinates = body(call, options);
         } else {
             coordinates = m.group(3);
+            if ((coordinates == null || coordinates.isEmpty()) && !call.query().isEmpty()) {
+                throw OsrmErrors.invalidQuery("Query string malformed: no coordinates before the options");
+            }
             if (coordinates == null || coordinates.isEmpty()) {
                 throw OsrmErrors.invalidUrl("URL string malformed: no coordinates after /match/v1/" + m.group(2) + "/");
             }
@@ -158,22 +164,65 @@ final class OsrmRequests {
         return coordinates;
     }
 
-    /** A body option as its URL text: a list joined by ';' (annotations by ','), a scalar as written. */
+    /** The JSON type each option of a POST body must have, as OSRM 26 checks it. */
+    private enum BodyType { BOOLEAN, STRING, INTEGERS, RADIUSES, ANNOTATIONS }
+
+    private static final Map<String, BodyType> BODY_TYPES = Map.of("tidy", BodyType.BOOLEAN, "steps", BodyType.BOOLEAN,
+            "generate_hints", BodyType.BOOLEAN, "gaps", BodyType.STRING, "geometries", BodyType.STRING,
+            "overview", BodyType.STRING, "variant", BodyType.STRING, "timestamps", BodyType.INTEGERS,
+            "waypoints", BodyType.INTEGERS, "radiuses", BodyType.RADIUSES);
+
+    /**
+     * A body option as its URL text, once its JSON type is checked: a list joined by ';' (annotations
+     * by ','), a scalar as written, a null or {@code "unlimited"} radius as an empty one.
+     */
     private static String text(String key, JsonNode v) {
-        if (v.isArray()) {
-            List<String> parts = new ArrayList<>();
-            for (JsonNode x : v) {
-                if (!x.isValueNode() || x.isNull()) {
-                    throw OsrmErrors.invalidQuery("option '" + key + "' must be a list of numbers or words");
+        BodyType type = key.equals("annotations") ? BodyType.ANNOTATIONS : BODY_TYPES.get(key);
+        if (type == null) {
+            return v.isValueNode() ? v.asText() : v.toString();
+        }
+        switch (type) {
+            case BOOLEAN -> {
+                if (!v.isBoolean()) {
+                    throw OsrmErrors.invalidQuery(key + " must be a boolean");
                 }
-                parts.add(x.asText());
+                return v.asText();
             }
-            return String.join(key.equals("annotations") ? "," : ";", parts);
+            case STRING -> {
+                if (!v.isTextual()) {
+                    throw OsrmErrors.invalidQuery(key + " must be a string");
+                }
+                return v.asText();
+            }
+            case ANNOTATIONS -> {
+                if (v.isBoolean()) {
+                    return v.asText();
+                }
+                if (!v.isArray()) {
+                    throw OsrmErrors.invalidQuery("annotations must be a boolean or an array of strings");
+                }
+            }
+            default -> {
+                if (!v.isArray()) {
+                    throw OsrmErrors.invalidQuery(key + " must be an array");
+                }
+            }
         }
-        if (!v.isValueNode() || v.isNull()) {
-            throw OsrmErrors.invalidQuery("option '" + key + "' must be a number, a word or a list");
+        List<String> parts = new ArrayList<>();
+        for (JsonNode x : v) {
+            boolean ok = switch (type) {
+                case INTEGERS -> x.isIntegralNumber() && x.asLong() >= 0;
+                case RADIUSES -> x.isNull() || x.isNumber() || (x.isTextual() && x.asText().equals("unlimited"));
+                default -> x.isTextual();
+            };
+            if (!ok) {
+                throw OsrmErrors.invalidQuery(key + (type == BodyType.INTEGERS ? " entries must be non-negative integers"
+                        : type == BodyType.RADIUSES ? ": each radius must be null, a number or \"unlimited\""
+                        : " must be an array of strings"));
+            }
+            parts.add(x.isNull() ? "" : x.asText());
         }
-        return v.asText();
+        return String.join(key.equals("annotations") ? "," : ";", parts);
     }
 
     private double[][] coordinates(String text) {
@@ -204,6 +253,10 @@ final class OsrmRequests {
         double[] lon = new double[pairs.length];
         double[] lat = new double[pairs.length];
         for (int i = 0; i < pairs.length; i++) {
+            if (pairs[i].indexOf('+') >= 0 || pairs[i].indexOf(' ') >= 0) {
+                throw OsrmErrors.invalidUrl("URL string malformed: coordinate " + i + " " + Answers.quote(pairs[i])
+                        + " holds a sign or a space");
+            }
             String[] xy = pairs[i].split(",", -1);
             if (xy.length != 2 || !NUMBER.matcher(xy[0]).matches() || !NUMBER.matcher(xy[1]).matches()) {
                 throw OsrmErrors.invalidQuery("Query string malformed: coordinate " + i + " " + Answers.quote(pairs[i])
@@ -263,14 +316,13 @@ final class OsrmRequests {
         }
         double[] r = new double[n];
         for (int i = 0; i < n; i++) {
-            if (parts[i].isEmpty()) {
+            if (parts[i].isEmpty() || parts[i].equals("unlimited")) {
                 r[i] = Double.NaN;
-            } else if (NUMBER.matcher(parts[i]).matches() && Double.parseDouble(parts[i]) >= 0
-                    && Double.parseDouble(parts[i]) <= 10_000) {
+            } else if (NUMBER.matcher(parts[i]).matches() && Double.parseDouble(parts[i]) <= 10_000) {
                 r[i] = Double.parseDouble(parts[i]);
             } else {
                 throw OsrmErrors.invalidQuery("Query string malformed: radius " + i + " " + Answers.quote(parts[i])
-                        + " is not a distance of 0 to 10000 m");
+                        + " is not a distance of at most 10000 m, empty or unlimited");
             }
         }
         return r;

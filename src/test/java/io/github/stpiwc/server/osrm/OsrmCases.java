@@ -1,5 +1,6 @@
 package io.github.stpiwc.server.osrm;
 
+import io.github.stpiwc.server.Polyline;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.github.stpiwc.server.HttpAnswer;

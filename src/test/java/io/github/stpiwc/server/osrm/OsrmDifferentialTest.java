@@ -96,29 +96,16 @@ class OsrmDifferentialTest {
      * differs. A case here that agrees fails the suite: take it out then.
      */
     static final Map<String, String> KNOWN_MISMATCHES = known(
-            // valid for OSRM (200 Ok), refused by us
-            "radius-negative", "radiuses=…;-1;…: OSRM 200 Ok (that point null), ours 400 InvalidQuery",
-            "radiuses-unlimited-one", "radiuses=…;unlimited;…: OSRM 200 Ok (that point null), ours 400 InvalidQuery",
-            "polyline-truncated", "a polyline cut inside a value: OSRM 200 Ok (decoded as far as it goes), ours 400 InvalidUrl",
-            "post-unknown-key-ignored", "POST with an unknown key: OSRM 200 Ok (ignored), ours 400 InvalidQuery",
-            "post-radiuses-null-and-unlimited", "POST radiuses [10,null,10,\"unlimited\",10]: OSRM 200 Ok, ours 400 InvalidQuery",
+            // on purpose: nothing is guessed or ignored (docs/SERVE.md)
+            "polyline-truncated", "a polyline cut inside a value: OSRM 200 Ok (decoded as far as it goes), ours 400 "
+                    + "InvalidUrl: the cut is refused, not guessed at",
+            "post-unknown-key-ignored", "POST with an unknown key: OSRM 200 Ok (ignored), ours 400 InvalidQuery: an "
+                    + "unknown option is refused in a body as in a URL",
+            "timestamps-all-equal", "every timestamp equal: OSRM 400 NoMatch, ours 200 Ok (legs of 0 s): a vehicle "
+                    + "standing still is matched",
             // refused by both, another status or code
-            "number-plus-sign", "+1.532909,…: OSRM 400 InvalidUrl, ours 400 InvalidQuery",
-            "number-space", "1.532909,%2042.623636: OSRM 400 InvalidUrl, ours 400 InvalidQuery",
-            "no-coordinates-query", "/match/v1/driving/?overview=false: OSRM 400 InvalidQuery, ours 400 InvalidUrl",
             "polyline-short", "polyline(abc): OSRM 400 InvalidOptions (fewer than two points), ours 400 InvalidUrl",
-            "service-matchx", "/matchx/v1/…: OSRM 400 InvalidService, ours 404 NotFound",
-            "profile-empty", "/match/v1//…: OSRM 400 InvalidUrl, ours 404 NotFound",
-            // refused by OSRM, answered by us
-            "timestamps-all-equal", "every timestamp equal: OSRM 400 NoMatch, ours 200 Ok (legs of 0 s)",
-            "trailing-ampersand", "?overview=false&: OSRM 400 InvalidQuery, ours 200 Ok",
-            "post-timestamps-strings", "POST timestamps [\"1\",\"2\"]: OSRM 400 InvalidQuery, ours 200 Ok",
-            "post-tidy-string", "POST tidy \"true\": OSRM 400 InvalidQuery, ours 200 Ok",
-            "post-overview-boolean", "POST overview false: OSRM 400 InvalidQuery, ours 200 Ok",
-            "post-annotations-string", "POST annotations \"nodes\": OSRM 400 InvalidQuery, ours 200 Ok",
-            // HTTP methods
-            "method-head", "HEAD: OSRM 200 (GET's headers, no body), ours 405",
-            "method-options", "OPTIONS: OSRM 204 (no body), ours 405 InvalidMethod");
+            "service-matchx", "/matchx/v1/…: OSRM 400 InvalidService, ours 404 NotFound (the server has other services)");
 
     private static Map<String, String> known(String... nameAndWhat) {
         Map<String, String> m = new LinkedHashMap<>();
