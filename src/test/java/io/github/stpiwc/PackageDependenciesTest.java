@@ -62,6 +62,13 @@ class PackageDependenciesTest {
     }
 
     @Test
+    void onlyTheServerPackageKnowsJettyOrPrometheus() {
+        noClasses().that().resideOutsideOfPackage("io.github.stpiwc.server..")
+                .should().dependOnClassesThat().resideInAnyPackage("org.eclipse.jetty..", "io.prometheus..")
+                .check(MAIN);
+    }
+
+    @Test
     void tpKnowsNothingOfTheThesisVariants() {
         noClasses().that().resideInAPackage("io.github.stpiwc.tp..")
                 .should().dependOnClassesThat().resideInAPackage("io.github.stpiwc.iwc..")
