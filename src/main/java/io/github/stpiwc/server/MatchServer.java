@@ -37,8 +37,8 @@ import org.eclipse.jetty.util.thread.QueuedThreadPool;
 
 /**
  * The HTTP server of {@code serve}: Jetty's non-blocking connector reads each request (headers and a
- * body within {@code --max-body}, at no slower than {@code minDataRate} once begun, silent for no more
- * than {@code readTimeout}), and a fixed pool of matching threads with a bounded queue answers it; a
+ * body within {@code --max-body}, silent for no more than {@code readTimeout}, the whole body within
+ * {@code readTimeout} and its length at {@code minDataRate}), and a fixed pool of matching threads with a bounded queue answers it; a
  * request past the queue gets 503 {@code TooBusy} with {@code Retry-After}. {@code /health} and
  * {@code /metrics} are answered at once, never queued. Every answer is JSON or text of ours: no stack
  * trace, class name or file path reaches a client. One access-log line per request.
@@ -54,6 +54,13 @@ public final class MatchServer implements AutoCloseable {
     private final ServeOptions limits;
     private final PrintStream log;
     private final AtomicInteger waiting = new AtomicInteger();
+    /** Cuts off a body that arrives slower than the minimum data rate (Jetty 12.1 does not). */
+    private final java.util.concurrent.ScheduledExecutorService bodyTimer =
+            java.util.concurrent.Executors.newSingleThreadScheduledExecutor(r -> {
+                Thread t = new Thread(r, "body-timer");
+                t.setDaemon(true);
+                return t;
+            });
     private volatile List<Endpoint> endpoints;
     private volatile ServerMetrics metrics;
 
@@ -75,7 +82,6 @@ public final class MatchServer implements AutoCloseable {
         http.setSendServerVersion(false);
         http.setSendXPoweredBy(false);
         http.setRequestHeaderSize(16 * 1024);
-        http.setMinRequestDataRate(limits.minDataRate());
         http.setUriCompliance(UriCompliance.LEGACY);
         connector = new ServerConnector(jetty, 1, 1, new HttpConnectionFactory(http));
         connector.setHost(limits.host());
@@ -154,6 +160,7 @@ public final class MatchServer implements AutoCloseable {
             Thread.currentThread().interrupt();
         }
         workers.shutdownNow();
+        bodyTimer.shutdownNow();
     }
 
     /** Reads a request, then answers it inline (health, metrics) or on a matching thread. */
@@ -162,7 +169,8 @@ public final class MatchServer implements AutoCloseable {
         public boolean handle(Request request, Response response, Callback callback) {
             long t0 = System.nanoTime();
             HttpURI uri = request.getHttpURI();
-            String method = request.getMethod().toUpperCase(Locale.ROOT);
+            // methods are case-sensitive (RFC 9110): "get" is no GET
+            String method = request.getMethod();
             String path;
             Map<String, List<String>> query;
             try {
@@ -221,8 +229,12 @@ public final class MatchServer implements AutoCloseable {
             }
             Endpoint chosen = endpoint;
             String contentType = String.valueOf(request.getHeaders().get(HttpHeader.CONTENT_TYPE));
+            java.util.concurrent.ScheduledFuture<?> cutOff = bodyTimer.schedule(
+                    () -> request.fail(new java.util.concurrent.TimeoutException("body too slow")),
+                    bodyBudgetNanos(declared), TimeUnit.NANOSECONDS);
             Content.Source.asByteArrayAsync(request, (int) Math.min(Integer.MAX_VALUE - 16, limits.maxBodyBytes()))
                     .whenComplete((body, failure) -> {
+                        cutOff.cancel(false);
                         if (failure != null) {
                             send(request, response, callback, chosen.name(), t0, unread(failure));
                             return;
@@ -235,8 +247,19 @@ public final class MatchServer implements AutoCloseable {
         }
     }
 
+    /**
+     * The longest a body may take to arrive whole: the read timeout, and its length at the slowest data
+     * rate allowed (the most a body may be when its length is not announced) [ns].
+     */
+    private long bodyBudgetNanos(long declared) {
+        long bytes = declared >= 0 ? declared : limits.maxBodyBytes();
+        double atRate = limits.minDataRate() == 0 ? 365 * 86400.0 : bytes / (double) limits.minDataRate();
+        return limits.readTimeout().toNanos() + (long) Math.min(365 * 86400e9, atRate * 1e9);
+    }
+
     private void queue(Request request, Response response, Callback callback, Endpoint endpoint, HttpCall call, long t0) {
-        long deadline = t0 + limits.readTimeout().toNanos();
+        // the wait for a thread counts from the body's arrival: a slow upload is no busy server
+        long deadline = System.nanoTime() + limits.readTimeout().toNanos();
         try {
             waiting.incrementAndGet();
             workers.execute(() -> {

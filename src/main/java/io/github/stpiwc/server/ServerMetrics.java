@@ -42,10 +42,8 @@ public final class ServerMetrics {
         GaugeWithCallback.builder().name("stpiwc_requests_waiting").help("requests waiting for a matching thread")
                 .callback(cb -> cb.call(waiting.getAsInt())).register(registry);
         GaugeWithCallback.builder().name("stpiwc_heap_used_bytes").help("Java heap in use [B]")
-                .callback(cb -> {
-                    Runtime r = Runtime.getRuntime();
-                    cb.call(r.totalMemory() - r.freeMemory());
-                }).register(registry);
+                .callback(cb -> cb.call(java.lang.management.ManagementFactory.getMemoryMXBean().getHeapMemoryUsage()
+                        .getUsed())).register(registry);
         GaugeWithCallback.builder().name("stpiwc_heap_max_bytes").help("the Java heap's limit [B]")
                 .callback(cb -> cb.call(Runtime.getRuntime().maxMemory())).register(registry);
     }

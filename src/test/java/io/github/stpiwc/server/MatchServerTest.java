@@ -164,6 +164,54 @@ class MatchServerTest {
         }
     }
 
+    @Test
+    void aBodyTrickledSlowerThanTheMinimumRateIsCutOffThoughNeverSilent() throws Exception {
+        ServeOptions strict = ServeOptions.defaults().withRequestLimits(100, 1 << 20, Duration.ofSeconds(1), 50);
+        try (MatchServer s = MatchServer.start(context(strict), List.of(echo()));
+             Socket slow = new Socket(s.uri().getHost(), s.uri().getPort())) {
+            slow.setSoTimeout(10_000);
+            OutputStream out = slow.getOutputStream();
+            out.write("POST /echo HTTP/1.1\r\nHost: x\r\nContent-Length: 100\r\n\r\n".getBytes(StandardCharsets.US_ASCII));
+            long t0 = System.nanoTime();
+            // a byte every 200 ms: never silent for the 1 s read timeout, but 5 B/s where 50 are asked
+            String answer = "";
+            for (int i = 0; i < 100 && answer.isEmpty(); i++) {
+                try {
+                    out.write('x');
+                    out.flush();
+                } catch (java.io.IOException closed) {
+                    break;
+                }
+                Thread.sleep(200);
+                if (slow.getInputStream().available() > 0) {
+                    answer = new String(slow.getInputStream().readNBytes(slow.getInputStream().available()),
+                            StandardCharsets.UTF_8);
+                }
+            }
+            double s0 = (System.nanoTime() - t0) / 1e9;
+            assertTrue(answer.startsWith("HTTP/1.1 408"), "cut off with 408 after " + s0 + " s: " + answer);
+            assertTrue(s0 < 6, "within the read timeout and the body's length at the rate (3 s), took " + s0 + " s");
+        }
+    }
+
+    @Test
+    void anUploadSlowerThanTheReadTimeoutButAboveTheRateIsAnsweredNotBusy() throws Exception {
+        ServeOptions strict = ServeOptions.defaults().withRequestLimits(100, 1 << 20, Duration.ofSeconds(1), 50);
+        try (MatchServer s = MatchServer.start(context(strict), List.of(echo()));
+             Socket slow = new Socket(s.uri().getHost(), s.uri().getPort())) {
+            slow.setSoTimeout(10_000);
+            OutputStream out = slow.getOutputStream();
+            out.write("POST /echo HTTP/1.1\r\nHost: x\r\nContent-Length: 300\r\n\r\n".getBytes(StandardCharsets.US_ASCII));
+            for (int i = 0; i < 10; i++) { // 30 bytes every 200 ms: 150 B/s, 2 s in all
+                out.write("x".repeat(30).getBytes(StandardCharsets.US_ASCII));
+                out.flush();
+                Thread.sleep(200);
+            }
+            String answer = new String(slow.getInputStream().readNBytes(120), StandardCharsets.UTF_8);
+            assertTrue(answer.startsWith("HTTP/1.1 200"), answer);
+        }
+    }
+
     private static HttpResponse<String> get(MatchServer s, String path) throws Exception {
         return HTTP.send(HttpRequest.newBuilder(URI.create(s.uri() + path.substring(1))).build(),
                 HttpResponse.BodyHandlers.ofString());
