@@ -78,7 +78,7 @@ class Client(threading.Thread):
         except ValueError:
             j, code = None, "not-json"
         self.results.append((kind, lat, r.status, code))
-        if r.status >= 500 or j is None:
+        if (r.status >= 500 and not (r.status == 503 and code == "TooBusy")) or j is None:
             self.bad_bodies.append((kind, method, path[:200], r.status, data[:300]))
         if r.will_close:
             conn.close()
