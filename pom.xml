@@ -11,6 +11,15 @@
   <name>stp-iwc</name>
   <description>Real-time map matching: STP candidate window and IWC candidate scoring</description>
 
+  <licenses>
+    <license>
+      <name>Apache-2.0</name>
+      <url>https://www.apache.org/licenses/LICENSE-2.0.txt</url>
+      <distribution>repo</distribution>
+      <comments>The code; the data in data/ keeps its own licences (data/README.md)</comments>
+    </license>
+  </licenses>
+
   <properties>
     <maven.compiler.release>17</maven.compiler.release>
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
