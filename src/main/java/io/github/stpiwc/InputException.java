@@ -92,10 +92,23 @@ public final class InputException extends RuntimeException {
 
     /** The text with line breaks, tabs and other control characters escaped, cut after {@value #PROBLEM_CHARS}. */
     static String oneLine(String text) {
+        return escaped(text, PROBLEM_CHARS);
+    }
+
+    /**
+     * A text from a file (a trip's name, a file name) as a line of output may hold it: line breaks,
+     * tabs, NUL and the other control characters escaped ({@code \n}, {@code \u0000}), so that it can
+     * neither break the line nor forge another.
+     */
+    public static String printable(String text) {
+        return escaped(text, Integer.MAX_VALUE);
+    }
+
+    private static String escaped(String text, int maxChars) {
         String t = String.valueOf(text);
-        StringBuilder sb = new StringBuilder(Math.min(t.length(), PROBLEM_CHARS) + 8);
+        StringBuilder sb = new StringBuilder(Math.min(t.length(), maxChars) + 8);
         for (int i = 0; i < t.length(); i++) {
-            if (sb.length() >= PROBLEM_CHARS) {
+            if (sb.length() >= maxChars) {
                 sb.append("...");
                 break;
             }

@@ -31,9 +31,14 @@ public final class CsvRows {
     /** Splits an unquoted line at the delimiter: compiled once, a fleet reads a line per fix. */
     private final java.util.regex.Pattern splitter;
     private EpochUnit epochSeen;
+    /** The header's names by index, as messages name a column. */
+    private final List<String> names;
+    /** The speed of the last row read, as written, when it was read as unknown; {@code null} when not. */
+    private String speedDropped;
 
-    private CsvRows(Path source, CsvLayout layout, char delimiter, TripOptions options) {
+    private CsvRows(Path source, CsvLayout layout, List<String> names, char delimiter, TripOptions options) {
         this.layout = layout;
+        this.names = names;
         this.delimiter = delimiter;
         this.options = options;
         this.quoted = CSVFormat.DEFAULT.builder().setDelimiter(delimiter).setTrim(true).get();
@@ -58,7 +63,7 @@ public final class CsvRows {
             throw new InputException(source, 1, 0, "empty header: expected one such as timestamp,latitude,longitude,speed");
         }
         char delimiter = CsvLayout.detectDelimiter(h);
-        CsvRows plain = new CsvRows(source, null, delimiter, options);
+        CsvRows plain = new CsvRows(source, null, List.of(), delimiter, options);
         String[] names = plain.fields(h);
         Map<String, Integer> columns = new LinkedHashMap<>();
         for (int i = 0; i < names.length; i++) {
@@ -70,7 +75,8 @@ public final class CsvRows {
     /** The columns of a header already parsed (its names by index). */
     static CsvRows of(Path source, Map<String, Integer> columns, List<String> names, char delimiter,
                       TripOptions options) {
-        return new CsvRows(source, CsvLayout.of(source, columns, names, delimiter, options), delimiter, options);
+        return new CsvRows(source, CsvLayout.of(source, columns, names, delimiter, options), List.copyOf(names),
+                delimiter, options);
     }
 
     /** How the columns were read ({@code columns lat=..., lon=..., time=...}), as the summary says it. */
@@ -95,6 +101,14 @@ public final class CsvRows {
 
     CsvLayout layout() {
         return layout;
+    }
+
+    /**
+     * The speed of the last row read as it was written, when it was read as unknown (negative, or
+     * faster than sound: {@link Speeds}); {@code null} when it was kept or the row had none.
+     */
+    public String speedDropped() {
+        return speedDropped;
     }
 
     /**
@@ -125,7 +139,7 @@ public final class CsvRows {
             }
             return records.get(0).values();
         } catch (IOException | java.io.UncheckedIOException e) {
-            throw new IllegalArgumentException("malformed CSV: " + e.getMessage());
+            throw new IllegalArgumentException("malformed CSV: " + CsvProblem.of(e).problem());
         }
     }
 
@@ -150,6 +164,7 @@ public final class CsvRows {
         if (f.length <= needed) {
             throw new IllegalArgumentException("row has " + f.length + " fields, expected at least " + (needed + 1));
         }
+        speedDropped = null;
         double lat = number(f[l.lat()], "latitude");
         double lon = number(f[l.lon()], "longitude");
         if (!(lat >= -90 && lat <= 90)) {
@@ -162,6 +177,12 @@ public final class CsvRows {
         if (l.time() >= 0 && !f[l.time()].isEmpty()) {
             // an empty time: the trip has none, or the row is refused, once every row is read
             String t = f[l.time()];
+            if (t.length() > Timestamps.MAX_CHARS) {
+                // said with its column: the reader's message names the line, this the field
+                throw new IllegalArgumentException("the time (column " + (l.time() + 1) + ", " + columnName(l.time())
+                        + ") has " + t.length() + " characters, more than any timestamp (at most "
+                        + Timestamps.MAX_CHARS + "): " + InputException.excerpt(t));
+            }
             time = Timestamps.parse(t, options.zone(), options.epochUnit());
             if (epochSeen == null && Timestamps.isEpoch(t)) {
                 epochSeen = options.epochUnit().of(new BigDecimal(t.trim()));
@@ -172,9 +193,19 @@ public final class CsvRows {
             String s = f[l.speed()];
             if (!s.isEmpty() && !s.equalsIgnoreCase("nan")) {
                 speed = l.speedUnit().toMps(number(s, "speed"));
+                if (!Speeds.usable(speed)) {
+                    speedDropped = s;
+                    speed = Double.NaN;
+                }
             }
         }
         return new GpsFix(index, time, lat, lon, speed, line);
+    }
+
+    /** A column as messages name it: its header name, or its number when the header has none there. */
+    private String columnName(int index) {
+        String n = index < names.size() ? names.get(index) : null;
+        return n == null || n.isBlank() ? "#" + (index + 1) : "'" + InputException.printable(n) + "'";
     }
 
     private static double number(String text, String what) {
@@ -185,6 +216,8 @@ public final class CsvRows {
                         + ", not a finite number");
             }
             return d;
+        } catch (Decimals.TooLong e) {
+            throw new IllegalArgumentException(what + " " + e.getMessage());
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException(what + " " + InputException.excerpt(text) + " is not a number"
                     + (text.contains(",") ? " (use '.' as the decimal separator)" : Decimals.hint(text)));

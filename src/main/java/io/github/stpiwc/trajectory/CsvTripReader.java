@@ -51,6 +51,7 @@ final class CsvTripReader {
                 .get();
         Map<String, List<GpsFix>> byTrip = new LinkedHashMap<>();
         Map<String, Integer> skippedByTrip = new LinkedHashMap<>();
+        Map<String, Speeds.Dropped> speedsByTrip = new LinkedHashMap<>();
         int skippedNoTrip = 0;
         CsvRows rows;
         try (CSVParser parser = CSVParser.parse(new StringReader(text), format)) {
@@ -63,6 +64,9 @@ final class CsvTripReader {
                 List<GpsFix> fixes = byTrip.computeIfAbsent(trip, k -> new ArrayList<>());
                 try {
                     fixes.add(rows.fix(fields, fixes.size(), line));
+                    if (rows.speedDropped() != null) {
+                        speedsByTrip.computeIfAbsent(trip, k -> new Speeds.Dropped()).add(line, rows.speedDropped());
+                    }
                 } catch (IllegalArgumentException e) {
                     if (!options.skipBadRows()) {
                         throw new InputException(file, line, 0, e.getMessage(), InputException.Remedy.SKIP_BAD_ROWS);
@@ -71,9 +75,10 @@ final class CsvTripReader {
                 }
             }
         } catch (IOException | java.io.UncheckedIOException e) {
-            throw new InputException(file, 0, 0, "malformed CSV: " + e.getMessage(), e);
+            CsvProblem p = CsvProblem.of(e);
+            throw new InputException(file, p.line(), 0, "malformed CSV: " + p.problem(), e);
         } catch (IllegalStateException e) {
-            throw new InputException(file, 1, 0, "malformed CSV header: " + e.getMessage(), e);
+            throw new InputException(file, 1, 0, "malformed CSV header: " + CsvProblem.of(e).problem(), e);
         }
         byTrip.values().removeIf(List::isEmpty);
         if (byTrip.isEmpty()) {
@@ -114,6 +119,10 @@ final class CsvTripReader {
                         }
                     }
                 }
+            }
+            Speeds.Dropped dropped = speedsByTrip.get(t.getKey());
+            if (dropped != null) {
+                warnings.add(dropped.warning());
             }
             String speedWarning = speedCheck(fixes, layout.speedUnit());
             if (speedWarning != null) {
@@ -186,7 +195,7 @@ final class CsvTripReader {
         }
         factors.sort(null);
         double median = factors.get(factors.size() / 2);
-        return String.format(Locale.ROOT, "the recorded speeds are %.2f times distance over time (median of %d "
+        return String.format(Locale.ROOT, "the recorded speeds are %.3g times distance over time (median of %d "
                 + "moving fixes; %d%% off by more than 2x): is the speed in %s?", median, factors.size(),
                 Math.round(100.0 * off / factors.size()), unit == SpeedUnit.KMH ? "m/s, not km/h" : "km/h, not m/s");
     }

@@ -1,5 +1,6 @@
 package io.github.stpiwc.trajectory;
 
+import io.github.stpiwc.InputException;
 import java.util.regex.Pattern;
 
 /**
@@ -14,19 +15,37 @@ final class Decimals {
     private static final Pattern NOT_FINITE = Pattern.compile("[+-]?(NaN|Infinity)");
     private static final Pattern JAVA_ONLY = Pattern.compile("(?i)[+-]?(0x.*|.*[\\d.][fd])");
 
+    /**
+     * The longest text read as a number [characters]: a double needs 17 significant digits, and
+     * people who pad them with zeros stay well below this. A longer one is refused before it is parsed.
+     */
+    static final int MAX_CHARS = 100;
+
     private Decimals() {
     }
 
     /**
      * The number a plain decimal text names.
      *
-     * @throws NumberFormatException when it is not one
+     * @throws NumberFormatException when it is not one; {@link TooLong} when it is longer than
+     *                               {@link #MAX_CHARS}, whose message says so
      */
     static double parse(String text) {
+        if (text.length() > MAX_CHARS) {
+            throw new TooLong(text);
+        }
         if (DECIMAL.matcher(text).matches() || NOT_FINITE.matcher(text).matches()) {
             return Double.parseDouble(text);
         }
         throw new NumberFormatException("not a plain decimal number: " + text);
+    }
+
+    /** A text too long to be read as a number: its message, after the field's name, says how long. */
+    static final class TooLong extends NumberFormatException {
+        TooLong(String text) {
+            super(InputException.excerpt(text) + " has " + text.length() + " characters, more than any number "
+                    + "(at most " + MAX_CHARS + ")");
+        }
     }
 
     /** What a message adds about a text Java would read as a number: empty for any other. */

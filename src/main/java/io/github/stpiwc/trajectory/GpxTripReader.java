@@ -37,6 +37,7 @@ final class GpxTripReader {
         String name;
         final List<GpsFix> fixes = new ArrayList<>();
         int skipped;
+        final Speeds.Dropped speeds = new Speeds.Dropped();
         int untimed;
         long untimedLine;
         long untimedColumn;
@@ -69,6 +70,7 @@ final class GpxTripReader {
             private String problem;
             private Instant time;
             private double speed;
+            private String speedDropped;
             private final StringBuilder text = new StringBuilder();
 
             @Override
@@ -106,6 +108,7 @@ final class GpxTripReader {
                     problem = null;
                     time = null;
                     speed = Double.NaN;
+                    speedDropped = null;
                     lat = coordinate(a.getValue("lat"), "lat", 90);
                     lon = coordinate(a.getValue("lon"), "lon", 180);
                 }
@@ -130,6 +133,9 @@ final class GpxTripReader {
                                 + "]");
                     }
                     return d;
+                } catch (Decimals.TooLong e) {
+                    note("<" + pointTag + "> " + key + " " + e.getMessage());
+                    return Double.NaN;
                 } catch (NumberFormatException e) {
                     note("<" + pointTag + "> " + key + " " + InputException.excerpt(v) + " is not a number"
                             + Decimals.hint(v));
@@ -166,10 +172,17 @@ final class GpxTripReader {
                         }
                     }
                     case "speed" -> {
+                        String v = text.toString().trim();
                         try {
-                            speed = Decimals.parse(text.toString().trim());
+                            speed = Decimals.parse(v);
+                            if (!Double.isNaN(speed) && !Speeds.usable(speed)) {
+                                speedDropped = v;
+                                speed = Double.NaN;
+                            }
+                        } catch (Decimals.TooLong e) {
+                            note("<speed> " + e.getMessage());
                         } catch (NumberFormatException e) {
-                            note("<speed> " + InputException.excerpt(text.toString().trim()) + " is not a number");
+                            note("<speed> " + InputException.excerpt(v) + " is not a number");
                         }
                     }
                     default -> {
@@ -193,6 +206,9 @@ final class GpxTripReader {
                             into.skipped++;
                         } else {
                             into.fixes.add(new GpsFix(into.fixes.size(), time, lat, lon, speed, line));
+                            if (speedDropped != null) {
+                                into.speeds.add(line, speedDropped);
+                            }
                         }
                     }
                 }
@@ -236,6 +252,9 @@ final class GpxTripReader {
     /** One part as a trip: without times when no point has one; else those with one, or refused. */
     private Trajectory trip(Path file, String name, Part p, List<String> warnings) {
         String readAs = "GPX <" + p.kind + ">";
+        if (p.speeds.warning() != null) {
+            warnings.add(p.speeds.warning());
+        }
         if (p.untimed == p.fixes.size() && !p.fixes.isEmpty()) {
             warnings.add(0, "no <time> in the " + ("trkpt".equals(p.kind) ? "track" : "rtept".equals(p.kind) ? "route"
                     : "waypoints") + ": only TP and nearest-road match a trip without times");

@@ -18,7 +18,10 @@ import java.util.regex.Pattern;
 /**
  * The timestamp forms a trip may use: the MATLAB Mobile export's {@code dd-MMM-yyyy HH:mm:ss.SSS}
  * with Italian (or English) month abbreviations, ISO-8601 with or without an offset, and epoch
- * seconds (fractional allowed). A timestamp without an offset is taken in the given zone.
+ * seconds (fractional allowed). A timestamp without an offset is taken in the given zone. A leap
+ * second ({@code 23:59:60}, as a receiver counting UTC writes it) is read as the last instant of its
+ * minute, {@code 23:59:59.999999999}, whatever its fraction; a timestamp longer than
+ * {@link #MAX_CHARS} is refused before it is parsed.
  */
 public final class Timestamps {
 
@@ -27,6 +30,14 @@ public final class Timestamps {
     private static final Instant EPOCH_FIRST = Instant.parse("1970-01-01T00:00:00Z");
     private static final Instant EPOCH_LAST = Instant.parse("2200-01-01T00:00:00Z");
     private static final Pattern MATLAB = Pattern.compile("\\d{1,2}-\\p{L}{3}-\\d{4} .*");
+    /**
+     * The longest text read as a timestamp [characters]: ISO-8601 with nanoseconds and an offset takes
+     * 35, epoch nanoseconds with decimals about 30. A longer one is refused before it is parsed (a
+     * number of a million digits took {@link BigDecimal} tens of seconds).
+     */
+    public static final int MAX_CHARS = 64;
+    /** A leap second, {@code hh:mm:60} with its fraction: read as the last instant of its minute. */
+    private static final Pattern LEAP_SECOND = Pattern.compile("(\\d{2}:\\d{2}):60(\\.\\d+)?(?!\\d)");
 
     /** Italian month abbreviations as MATLAB writes them with DateLocale it_IT. */
     private static final Map<Long, String> ITALIAN_MONTHS = Map.ofEntries(
@@ -76,6 +87,13 @@ public final class Timestamps {
      */
     public static Instant parse(String text, ZoneId zone, EpochUnit unit) {
         String s = text.trim();
+        if (s.length() > MAX_CHARS) {
+            throw new IllegalArgumentException("timestamp " + InputException.excerpt(s) + " has " + s.length()
+                    + " characters, more than any timestamp (at most " + MAX_CHARS + ")");
+        }
+        // a leap second (23:59:60 UTC; 00:59:60 at +01:00): the last nanosecond of its minute, as
+        // java.time has no second 60 and the fix is no less real for it
+        s = LEAP_SECOND.matcher(s).replaceFirst("$1:59.999999999");
         try {
             if (EPOCH.matcher(s).matches()) {
                 BigDecimal value = new BigDecimal(s);

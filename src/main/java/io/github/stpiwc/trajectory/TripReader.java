@@ -65,26 +65,88 @@ public final class TripReader {
         if (!Files.isDirectory(fileOrFolder)) {
             return readFile(fileOrFolder);
         }
-        List<Path> files = new ArrayList<>();
-        try (DirectoryStream<Path> d = Files.newDirectoryStream(fileOrFolder)) {
+        return readFolder(fileOrFolder, false).trips();
+    }
+
+    /**
+     * The trips of a folder, and what of it was not read.
+     *
+     * @param trips   the trips of its {@code .csv} and {@code .gpx} files, file by file in the order of their names
+     * @param skipped the entries named so that are not read, in the same order: those that are not
+     *                regular files (a named pipe, which reading would wait on forever; a folder; a link to
+     *                nothing), and, when asked, the files that cannot be read as trips
+     */
+    public record Folder(List<Trajectory> trips, List<Skipped> skipped) {
+
+        public Folder {
+            trips = List.copyOf(trips);
+            skipped = List.copyOf(skipped);
+        }
+
+        /** The files skipped because they could not be read as trips (not those that are not files). */
+        public List<Skipped> unreadable() {
+            return skipped.stream().filter(k -> k.error() != null).toList();
+        }
+    }
+
+    /**
+     * An entry of a folder not read.
+     *
+     * @param file  the entry
+     * @param why   why, one line
+     * @param error the reader's refusal of a file that could not be read as a trip; {@code null} for an
+     *              entry that is not a regular file
+     */
+    public record Skipped(Path file, String why, InputException error) {
+    }
+
+    /**
+     * Reads the trips of a folder (every {@code .csv} and {@code .gpx} in it, by name), never opening
+     * an entry that is not a regular file, and saying which it skipped.
+     *
+     * @param goOnPastBadFiles whether a file that cannot be read as a trip is skipped (and said) rather
+     *                         than stop the reading
+     * @throws InputException naming the folder when it cannot be listed or holds no trip file; naming
+     *                        a file, line and problem when one cannot be read and bad files are not skipped
+     */
+    public Folder readFolder(Path folder, boolean goOnPastBadFiles) {
+        List<Path> entries = new ArrayList<>();
+        try (DirectoryStream<Path> d = Files.newDirectoryStream(folder)) {
             for (Path p : d) {
                 String n = p.getFileName().toString().toLowerCase(Locale.ROOT);
-                if (Files.isRegularFile(p) && (n.endsWith(".csv") || n.endsWith(".gpx"))) {
-                    files.add(p);
+                if (n.endsWith(".csv") || n.endsWith(".gpx")) {
+                    entries.add(p);
                 }
             }
         } catch (IOException e) {
-            throw new InputException(fileOrFolder, 0, 0, "cannot list: " + e.getMessage(), e);
+            throw new InputException(folder, 0, 0, "cannot list: " + e.getMessage(), e);
         }
-        if (files.isEmpty()) {
-            throw new InputException(fileOrFolder, 0, 0, "no .csv or .gpx file in the folder");
+        entries.sort(Comparator.comparing(p -> p.getFileName().toString()));
+        List<Trajectory> trips = new ArrayList<>();
+        List<Skipped> skipped = new ArrayList<>();
+        int files = 0;
+        for (Path p : entries) {
+            if (!Files.isRegularFile(p)) {
+                skipped.add(new Skipped(p, EntryKinds.of(p) + ", not a regular file", null));
+                continue;
+            }
+            files++;
+            try {
+                trips.addAll(readFile(p));
+            } catch (InputException e) {
+                if (!goOnPastBadFiles) {
+                    throw e;
+                }
+                skipped.add(new Skipped(p, e.getMessage(), e));
+            }
         }
-        files.sort(Comparator.comparing(p -> p.getFileName().toString()));
-        List<Trajectory> out = new ArrayList<>();
-        for (Path f : files) {
-            out.addAll(readFile(f));
+        if (files == 0) {
+            throw new InputException(folder, 0, 0, "no .csv or .gpx file in the folder" + (skipped.isEmpty() ? ""
+                    : " (" + skipped.size() + " entr" + (skipped.size() == 1 ? "y" : "ies") + " so named that "
+                    + (skipped.size() == 1 ? "is" : "are") + " not a regular file, such as "
+                    + skipped.get(0).file().getFileName() + ": " + skipped.get(0).why() + ")"));
         }
-        return out;
+        return new Folder(trips, skipped);
     }
 
     /**
@@ -105,6 +167,7 @@ public final class TripReader {
             head = head.substring(1).stripLeading();
         }
         refuseMap(source, bytes);
+        refuseWebPage(source, bytes);
         if (head.startsWith("<")) {
             return new GpxTripReader(options).read(source, bytes);
         }
@@ -121,6 +184,7 @@ public final class TripReader {
             throw new InputException(file, 0, 0, "cannot read: " + e.getMessage(), e);
         }
         refuseMap(file, bytes);
+        refuseWebPage(file, bytes);
         if (file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
             return new GpxTripReader(options).read(file, bytes);
         }
@@ -146,6 +210,23 @@ public final class TripReader {
             throw new InputException(file, 0, 0, "this is an OSM map (XML), not a trip: give it as the map (--osm)");
         }
     }
+
+    /**
+     * Refuses a web page saved as a trip (a download that brought an error or login page instead of
+     * the file), by its first bytes: no column of it holds a latitude, so naming columns cannot help.
+     */
+    static void refuseWebPage(Path file, byte[] bytes) {
+        String head = new String(bytes, 0, Math.min(bytes.length, 1000), StandardCharsets.UTF_8);
+        if (HTML_ROOT.matcher(head).find()) {
+            throw new InputException(file, 1, 0, "an HTML page, not a trip (CSV or GPX): a download that saved a web "
+                    + "page (an error or login page?) instead of the file; download it again");
+        }
+    }
+
+    /** The start of an HTML page: a doctype or an html, head or body element, after comments. */
+    private static final java.util.regex.Pattern HTML_ROOT = java.util.regex.Pattern.compile(
+            "\\A\\uFEFF?\\s*(<\\?xml[^>]*>\\s*)?(<!--.*?-->\\s*)*<(!doctype\\s+html|html|head|body)[\\s>]",
+            java.util.regex.Pattern.DOTALL | java.util.regex.Pattern.CASE_INSENSITIVE);
 
     /** The root element of OSM XML, after the XML declaration and comments. */
     private static final java.util.regex.Pattern OSM_ROOT = java.util.regex.Pattern.compile(

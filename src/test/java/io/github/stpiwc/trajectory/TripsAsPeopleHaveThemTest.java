@@ -9,6 +9,8 @@ import io.github.stpiwc.Fixtures;
 import io.github.stpiwc.InputException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Instant;
+import java.time.ZoneOffset;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -18,7 +20,7 @@ import org.junit.jupiter.params.provider.CsvSource;
 /**
  * Trips as people have them: an empty time column, a time column under another name, a stated
  * epoch unit that is wrong, a file sorted newest first, GPX of waypoints, of a route or of several
- * tracks, Java number syntax in coordinates, and a map given as a trip.
+ * tracks, Java number syntax in coordinates, a map given as a trip, and a leap second.
  */
 class TripsAsPeopleHaveThemTest {
 
@@ -170,5 +172,22 @@ class TripsAsPeopleHaveThemTest {
         Path p = Path.of(file);
         InputException e = assertThrows(InputException.class, () -> reader.read(p));
         assertEquals(p + ": " + problem, e.getMessage());
+    }
+
+    @Test
+    void aLeapSecondIsReadAsTheLastInstantOfItsMinute() {
+        // the end of 2016 as a receiver counting UTC wrote it: 23:59:59, 23:59:60, then 00:00:00
+        Trajectory t = reader.read(DIR.resolve("leap_second.gpx"));
+        assertEquals(12, t.size());
+        assertEquals(Instant.parse("2016-12-31T23:59:59Z"), t.fixes().get(5).time());
+        assertEquals(Instant.parse("2016-12-31T23:59:59.999999999Z"), t.fixes().get(6).time());
+        assertEquals(Instant.parse("2017-01-01T00:00:00Z"), t.fixes().get(7).time());
+        assertEquals(List.of(), t.warnings(), "the times increase: nothing to say");
+        assertEquals(Instant.parse("2016-12-31T23:59:59.999999999Z"),
+                Timestamps.parse("2016-12-31 23:59:60.5", ZoneOffset.UTC), "its fraction too");
+        assertEquals(Instant.parse("2016-12-31T23:59:59.999999999Z"),
+                Timestamps.parse("2017-01-01T00:59:60+01:00", ZoneOffset.UTC), "in its own offset");
+        assertEquals(Instant.parse("2016-12-31T23:59:59.999999999Z"),
+                Timestamps.parse("31-dic-2016 23:59:60.000", ZoneOffset.UTC), "in MATLAB's form");
     }
 }
