@@ -46,6 +46,8 @@ public final class OutputDirectory implements AutoCloseable {
     private final Path staging;
     private final String stamp;
     private boolean done;
+    /** What names the run after its commit: {@code dir/latest}, {@code dir/latest.txt}, or nothing ({@code null}). */
+    private Path latest;
     /** Folders of the staging folder made so far (the staging folder itself exists from the start). */
     private final Set<Path> made = new HashSet<>();
     /** Removes the staging folder when the JVM is stopped (SIGTERM, SIGINT) before commit or close. */
@@ -106,12 +108,12 @@ public final class OutputDirectory implements AutoCloseable {
         try {
             Files.createDirectories(dir);
         } catch (FileAlreadyExistsException e) {
-            throw new OutputException(dir + ": exists and is not a folder");
+            throw new OutputException(notAFolder(dir));
         } catch (IOException e) {
             throw new OutputException(dir + ": cannot create the output folder (" + reason(e) + ")");
         }
         if (!Files.isDirectory(dir)) {
-            throw new OutputException(dir + ": exists and is not a folder");
+            throw new OutputException(notAFolder(dir));
         }
         removeAbandonedStaging(dir);
         LocalDateTime t = start.withNano(0);
@@ -138,6 +140,28 @@ public final class OutputDirectory implements AutoCloseable {
             return new OutputDirectory(dir, staging, stamp);
         }
         throw new OutputException(dir + ": no free run stamp in the hour after " + STAMP.format(start));
+    }
+
+    /**
+     * Why a folder could not be made: the folder, or the first of its parents, that is a link to
+     * nothing (a dangling link, which {@code mkdir} sees as there) or that exists and is no folder.
+     */
+    private static String notAFolder(Path dir) {
+        for (Path p = dir; p != null; p = p.getParent()) {
+            if (Files.isSymbolicLink(p) && !Files.exists(p)) {
+                String target;
+                try {
+                    target = String.valueOf(Files.readSymbolicLink(p));
+                } catch (IOException e) {
+                    target = "?";
+                }
+                return p + ": is a link to " + target + ", which does not exist: make that folder, or remove the link";
+            }
+            if (Files.exists(p) && !Files.isDirectory(p)) {
+                return p + ": exists and is not a folder";
+            }
+        }
+        return dir + ": exists and is not a folder";
     }
 
     /** A process as an owner file names it: its pid, and its start time where the system tells it. */
@@ -259,6 +283,19 @@ public final class OutputDirectory implements AutoCloseable {
     }
 
     /**
+     * Makes a folder of the run ({@code dir/<stamp>/name} once committed) now: a trip's folder, made
+     * before its trip is matched, so that a name the file system refuses stops the run before any work.
+     *
+     * @throws OutputException when it cannot be made
+     */
+    public Path stageFolder(String name) {
+        if (name.isEmpty() || name.equals(".") || name.equals("..") || name.contains("/") || name.contains("\\")) {
+            throw new IllegalArgumentException("not a folder name right in the run: " + name);
+        }
+        return stage(name + "/" + OWNER).getParent();
+    }
+
+    /**
      * Renames the staging folder to the run's folder, in one atomic move, and points {@code latest}
      * at it: the output folder holds all of the run's files or none of them.
      */
@@ -274,28 +311,62 @@ public final class OutputDirectory implements AutoCloseable {
         }
         done = true;
         release();
-        pointLatestAtThisRun();
+        latest = pointLatestAtThisRun();
     }
 
     /**
-     * Points {@code dir/latest} at this run's folder, replacing the link in one move; where links
-     * cannot be made, writes the stamp to {@code dir/latest.txt} instead. The run's own folder is
-     * already in place either way.
+     * What names this run as the latest since its commit: the link {@code dir/latest}, the file
+     * {@code dir/latest.txt} (where links cannot be made, or {@code latest} is not this tool's link), or
+     * {@code null} when neither could be written (the run's own folder is in place all the same).
      */
-    private void pointLatestAtThisRun() {
-        Path link = dir.resolve(LATEST);
-        Path fresh = dir.resolve(STAGING_PREFIX + stamp + "-latest");
+    public Path latest() {
+        return latest;
+    }
+
+    /** Whether {@code latest} is a link this tool made: to a run's folder beside it, by its stamp. */
+    private static boolean ours(Path link) {
         try {
-            Files.deleteIfExists(fresh);
-            Files.createSymbolicLink(fresh, Path.of(stamp));
-            Files.move(fresh, link, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            return Files.isSymbolicLink(link) && LATEST_TEXT.matcher(Files.readSymbolicLink(link).toString()).matches();
         } catch (IOException | UnsupportedOperationException e) {
-            deleteQuietly(fresh);
+            return false;
+        }
+    }
+
+    /** The text of a {@code latest.txt}, and the target of a {@code latest} link: a run's stamp (on one line). */
+    private static final java.util.regex.Pattern LATEST_TEXT = java.util.regex.Pattern.compile(
+            "\\d{4}(_\\d{2}){5}\\R?");
+
+    /**
+     * Points {@code dir/latest} at this run's folder, replacing the link in one move; where links
+     * cannot be made, or {@code latest} is something else than this tool's link (the user's own folder,
+     * file or link, never replaced), writes the stamp to {@code dir/latest.txt} instead, unless that too is a file
+     * of the user's. The run's own folder is already in place either way.
+     *
+     * @return what names the run, or {@code null} for nothing
+     */
+    private Path pointLatestAtThisRun() {
+        Path link = dir.resolve(LATEST);
+        if (!Files.exists(link, LinkOption.NOFOLLOW_LINKS) || ours(link)) {
+            Path fresh = dir.resolve(STAGING_PREFIX + stamp + "-latest");
             try {
-                AtomicFile.write(dir.resolve(LATEST + ".txt"), p -> Files.writeString(p, stamp + "\n"));
-            } catch (RuntimeException ignored) {
-                // the run is in place; only the pointer to it is missing, and its stamp was printed
+                Files.deleteIfExists(fresh);
+                Files.createSymbolicLink(fresh, Path.of(stamp));
+                Files.move(fresh, link, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+                return link;
+            } catch (IOException | UnsupportedOperationException e) {
+                deleteQuietly(fresh);
             }
+        }
+        Path text = dir.resolve(LATEST + ".txt");
+        try {
+            if (Files.exists(text, LinkOption.NOFOLLOW_LINKS) && !(Files.isRegularFile(text, LinkOption.NOFOLLOW_LINKS)
+                    && Files.size(text) < 64 && LATEST_TEXT.matcher(Files.readString(text)).matches())) {
+                return null; // not one this tool wrote
+            }
+            AtomicFile.write(text, p -> Files.writeString(p, stamp + "\n"));
+            return text;
+        } catch (IOException | RuntimeException e) {
+            return null; // the run is in place; only the pointer to it is missing, and its stamp was printed
         }
     }
 
