@@ -20,9 +20,45 @@ import java.util.Locale;
  *                    for a map's budgets ({@code maxNodes})
  * @param codec       how its value is written, where the type's usual text is not enough; {@code null}
  *                    for the usual text (numbers, enum constants case-insensitive, strings)
+ * @param range       the values a number may take, beyond those its record refuses (a radius of 10^308 m
+ *                    passes {@code > 0}); {@code null} for a parameter that is no number or has a codec
  */
 public record MatchParameter(String name, String label, Group group, String unit, String text, String defaultNote,
-                             String path, Codec codec) {
+                             String path, Codec codec, Range range) {
+
+    /**
+     * The values a numeric parameter takes: from {@code least} (excluded when {@code leastExcluded})
+     * to {@code most}, both as doubles (every bound here is exact as one).
+     */
+    public record Range(double least, boolean leastExcluded, double most) {
+
+        public Range {
+            if (!(least <= most)) {
+                throw new IllegalArgumentException("empty range: " + least + " to " + most);
+            }
+        }
+
+        /** Whether a value lies in the range (NaN never does). */
+        public boolean contains(Number value) {
+            double d = value.doubleValue();
+            return (leastExcluded ? d > least : d >= least) && d <= most;
+        }
+
+        /**
+         * The range as a message says it: {@code 0..30} for whole numbers, {@code (0, 10000]} or
+         * {@code [1, 1000]} for others.
+         */
+        public String text(boolean whole) {
+            if (whole) {
+                return plain(leastExcluded ? least + 1 : least) + ".." + plain(most);
+            }
+            return (leastExcluded ? "(" : "[") + plain(least) + ", " + plain(most) + "]";
+        }
+
+        private static String plain(double d) {
+            return d == Math.rint(d) && Math.abs(d) < 1e18 ? Long.toString((long) d) : Double.toString(d);
+        }
+    }
 
     /** The stage a parameter shapes. */
     public enum Group {
@@ -55,6 +91,18 @@ public record MatchParameter(String name, String label, Group group, String unit
         if (name == null || label == null || group == null || text == null || path == null) {
             throw new IllegalArgumentException("name, label, group, text and path must be given");
         }
+    }
+
+    /** A parameter without a range. */
+    public MatchParameter(String name, String label, Group group, String unit, String text, String defaultNote,
+                          String path, Codec codec) {
+        this(name, label, group, unit, text, defaultNote, path, codec, null);
+    }
+
+    /** The same, its values from {@code least} ({@code leastExcluded}: not itself) to {@code most}. */
+    public MatchParameter within(double least, boolean leastExcluded, double most) {
+        return new MatchParameter(name, label, group, unit, text, defaultNote, path, codec,
+                new Range(least, leastExcluded, most));
     }
 
     /** The command-line flag: {@code --} and the name. */

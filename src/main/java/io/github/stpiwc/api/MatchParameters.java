@@ -68,7 +68,12 @@ public final class MatchParameters {
         }
     };
 
-    /** Every parameter, in the order of help. */
+    /** The most a map's budget of bytes may be raised to: 1 PiB [bytes]. */
+    private static final double MAX_BYTES = 0x1p50;
+    /** The most a map's budget of nodes, ways, relations or strings may be raised to: ten times the planet's nodes. */
+    private static final double MAX_COUNT = 1e11;
+
+    /** Every parameter, in the order of help; each number with the range of values it takes. */
     public static final List<MatchParameter> ALL = List.of(
             told("window", "intersects|endpoints", Group.STP, "stp.rule", "Candidates of the STP window: segments that "
                     + "intersect it (default) or, as the thesis, only segments with both end nodes inside it"),
@@ -76,53 +81,57 @@ public final class MatchParameters {
                     + "(default), a JTS STR-tree, or scan every segment of the map for every point, as the thesis does "
                     + "(none)"),
             shown("min-distance", "M", Group.STP, "m", "stp.minDistanceM", "Least semi-major axis L of the window, and "
-                    + "the margin when a fix jumps farther than its speed allows"),
-            shown("min-axis", "M", Group.STP, "m", "stp.minAxisM", "Least semi-minor axis and half-side of the window"),
+                    + "the margin when a fix jumps farther than its speed allows").within(0, true, 10_000),
+            shown("min-axis", "M", Group.STP, "m", "stp.minAxisM", "Least semi-minor axis and half-side of the window")
+                    .within(0, true, 10_000),
             shown("max-axis", "M", Group.STP, "m", "stp.maxAxisM", "Greatest semi-major axis L, so a long time gap "
-                    + "cannot make a huge window"),
+                    + "cannot make a huge window").within(0, true, 100_000),
             shown("grow-if-empty", "N", Group.STP, null, "stp.growIfEmpty", "Times an empty window is doubled about "
-                    + "its centre before the point is reported unmatched; 0 is the thesis's behaviour"),
+                    + "its centre before the point is reported unmatched; 0 is the thesis's behaviour")
+                    .within(0, false, 30),
             shown("wd", "W", Group.IWC, null, "iwc.constantWd", "Constant distance weight W_d of variant S0, in "
-                    + "[0, 1]; W_a = 1 - W_d"),
+                    + "[0, 1]; W_a = 1 - W_d").within(0, false, 1),
             shown("eps-distance", "M", Group.IWC, "m", "iwc.epsDistanceM", "Floor of the distance d before its "
-                    + "reciprocal is taken (AV, iwc)"),
+                    + "reciprocal is taken (AV, iwc)").within(0, true, 1_000),
             new MatchParameter("eps-angle", "RAD", Group.IWC, "rad", "Floor of the angles a and b before their "
-                    + "reciprocals are taken (AV, iwc)", ", about 3 degrees", "iwc.epsAngleRad", null),
+                    + "reciprocals are taken (AV, iwc)", ", about 3 degrees", "iwc.epsAngleRad", null)
+                    .within(0, true, Math.PI),
             new MatchParameter("tp-lag", "0|1|2|full", Group.TP, null, "TP: points a match waits for before it is "
                     + "decided online (0, 1 or 2), or full for the offline best path over the whole trip", "",
                     "tp.lag", LAG),
             shown("tp-radius", "M", Group.TP, "m", "tp.radiusM", "TP: candidates are the segments within this "
-                    + "distance of a fix"),
+                    + "distance of a fix").within(0, true, 10_000),
             shown("tp-sigma", "M", Group.TP, "m", "tp.sigmaM", "TP: standard deviation of GPS error, scale of the "
-                    + "distance term"),
+                    + "distance term").within(0, true, 10_000),
             shown("tp-heading", "K", Group.TP, "1", "tp.headingWeight", "TP: weight of the heading term "
-                    + "-K(1 - cos a)"),
+                    + "-K(1 - cos a)").within(0, false, 1_000),
             shown("tp-beta", "M", Group.TP, "m", "tp.betaM", "TP: scale of the transition term "
-                    + "-|route - straight| / beta"),
+                    + "-|route - straight| / beta").within(0, true, 100_000),
             shown("tp-uturn", "M", Group.TP, "m", "tp.uTurnPenaltyM", "TP: route length charged for a U-turn inside "
-                    + "a segment"),
+                    + "a segment").within(0, false, 1_000_000),
             shown("tp-max-speed", "M/S", Group.TP, "m/s", "tp.maxSpeedMps", "TP: the fastest a vehicle drives; in a "
                     + "time gap dt it reaches at most this times dt of road (or the STP window's 2L when more), and a "
-                    + "fix that no candidate can reach restarts the path"),
+                    + "fix that no candidate can reach restarts the path").within(0, true, 1_000),
             shown("tp-detour", "K", Group.TP, "1", "tp.detourFactor", "TP: a route between two fixes is at most K "
-                    + "times their straight distance (or the STP window's 2L when more)"),
+                    + "times their straight distance (or the STP window's 2L when more)").within(1, false, 1_000),
             shown("tp-min-move", "M", Group.TP, "m", "tp.minMoveM", "TP: a fix closer than this to the last fix "
-                    + "used is no new observation and shares its match"),
+                    + "used is no new observation and shares its match").within(0, false, 10_000),
             shown("tp-node-uturn", "M", Group.TP, "m", "tp.nodeUTurnM", "TP: route length charged for a U-turn at a "
-                    + "node (leaving it by the segment the drive came in on)"),
+                    + "node (leaving it by the segment the drive came in on)").within(0, false, 1_000_000),
             shown("tp-back-step", "M", Group.TP, "m", "tp.backStepM", "TP: a step back along a segment up to this is "
                     + "GPS noise; a longer one is driven (round a loop, or two U-turns on a two-way segment; on a "
-                    + "oneway without a loop back, not at all)"),
+                    + "oneway without a loop back, not at all)").within(0, false, 10_000),
             shown("tp-sparse-sigma", "M", Group.TP, "m", "tp.sparseSigmaM", "TP: sigma of the distance term for a fix "
-                    + "that came --tp-sparse-gap or more after the fix before it"),
+                    + "that came --tp-sparse-gap or more after the fix before it").within(0, true, 10_000),
             shown("tp-sparse-gap", "S", Group.TP, "s", "tp.sparseGapS", "TP: the time gap from which a fix is weighed "
-                    + "with --tp-sparse-sigma"),
+                    + "with --tp-sparse-sigma").within(0, true, 1_000_000),
             shown("tp-turn-cost", "M", Group.TP, "m", "tp.turnCostM", "TP: F of the route length charged for a turn "
                     + "by an angle d at a junction, F(e^-(180 - d)/45 - e^-4) (d in degrees; Valhalla's map matching "
-                    + "for cars: F = 200); 0 prices no turn and is faster"),
+                    + "for cars: F = 200); 0 prices no turn and is faster").within(0, false, 1_000_000),
             shown("tp-max-wait", "S", Group.TP, "s", "tp.maxWaitS", "TP online: the longest a fix waits for its lag; "
                     + "while the vehicle stands its fixes bring no observation, so the last one used is decided this "
-                    + "long after it and those that follow are given out as they come (Infinity: until it moves)"),
+                    + "long after it and those that follow are given out as they come (Infinity: until it moves)")
+                    .within(0, true, Double.POSITIVE_INFINITY),
             told("speed-unit", "mps|kmh", Group.TRIP, "speedUnit", "Unit of the speed column of a plain CSV trip: mps "
                     + "(m/s, default) or kmh (km/h)"),
             told("time-unit", "auto|s|ms|us|ns", Group.TRIP, "epochUnit", "Unit of epoch timestamps: auto (told by "
@@ -145,14 +154,17 @@ public final class MatchParameters {
                     + "such as the MATLAB export's", "", "zone", ZONE),
             shown("max-map-bytes", "BYTES", Group.MAP, "bytes", "maxBytes", "A PBF map's budget of uncompressed "
                     + "bytes, all blocks together: past it the map is refused at once (the default holds a large "
-                    + "country extract)"),
-            shown("max-map-nodes", "N", Group.MAP, null, "maxNodes", "A PBF map's budget of nodes"),
-            shown("max-map-ways", "N", Group.MAP, null, "maxWays", "A PBF map's budget of ways"),
-            shown("max-map-relations", "N", Group.MAP, null, "maxRelations", "A PBF map's budget of relations"),
+                    + "country extract)").within(1, false, MAX_BYTES),
+            shown("max-map-nodes", "N", Group.MAP, null, "maxNodes", "A PBF map's budget of nodes")
+                    .within(1, false, MAX_COUNT),
+            shown("max-map-ways", "N", Group.MAP, null, "maxWays", "A PBF map's budget of ways")
+                    .within(1, false, MAX_COUNT),
+            shown("max-map-relations", "N", Group.MAP, null, "maxRelations", "A PBF map's budget of relations")
+                    .within(1, false, MAX_COUNT),
             shown("max-map-strings", "N", Group.MAP, null, "maxStrings", "A PBF map's budget of strings, all "
-                    + "string tables together"),
+                    + "string tables together").within(1, false, MAX_COUNT),
             shown("max-map-inflation", "K", Group.MAP, "1", "maxInflation", "How many times its compressed size a "
-                    + "PBF block over 1 MiB may inflate to (real maps: about 2)"));
+                    + "PBF block over 1 MiB may inflate to (real maps: about 2)").within(1, false, 1_000));
 
     private MatchParameters() {
     }
@@ -201,11 +213,13 @@ public final class MatchParameters {
      * @throws IllegalArgumentException when a record refuses the values, naming its components (see {@link #inNames})
      */
     public static MatchOptions matchOptions(Map<MatchParameter, Object> values) {
+        requireInRange(values, matching());
         return build(MatchOptions.defaults(), "", values, matching());
     }
 
     /** The trip options of some parameter values, as {@link #matchOptions}. */
     public static TripOptions tripOptions(Map<MatchParameter, Object> values) {
+        requireInRange(values, EnumSet.of(Group.TRIP));
         return build(TripOptions.defaults(), "", values, EnumSet.of(Group.TRIP));
     }
 
@@ -216,7 +230,25 @@ public final class MatchParameters {
      * @throws IllegalArgumentException when the record refuses a value (naming its component)
      */
     public static LoadOptions loadOptions(Map<MatchParameter, Object> values) {
+        requireInRange(values, EnumSet.of(Group.MAP));
         return build(LoadOptions.defaults(), "", values, EnumSet.of(Group.MAP));
+    }
+
+    /**
+     * Refuses the first value, in the order of help, outside its parameter's range: the message names
+     * its component (told with the parameter's name by {@link #inNames}), the range and the unit.
+     */
+    private static void requireInRange(Map<MatchParameter, Object> values, Set<Group> groups) {
+        for (MatchParameter p : ALL) {
+            Object v = values.get(p);
+            if (p.range() != null && groups.contains(p.group()) && v instanceof Number n && !p.range().contains(n)) {
+                Class<?> t = type(p);
+                boolean whole = t == int.class || t == long.class || t == Integer.class || t == Long.class;
+                String unit = p.unit() == null || p.unit().equals("1") ? "" : " " + p.unit();
+                throw new IllegalArgumentException(p.component() + " must be in " + p.range().text(whole) + unit
+                        + ", got " + p.format(n));
+            }
+        }
     }
 
     private static final Pattern WORD = Pattern.compile("\\b[a-z][A-Za-z]*\\b");

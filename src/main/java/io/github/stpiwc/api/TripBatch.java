@@ -142,11 +142,13 @@ public final class TripBatch {
             }
             return;
         }
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, jobs.size()));
+        int workers = Math.min(threads, jobs.size());
+        ExecutorService pool = Executors.newFixedThreadPool(workers);
         try {
             Deque<Future<T>> inFlight = new ArrayDeque<>();
             for (Callable<T> j : jobs) {
-                if (inFlight.size() >= 2 * threads) {
+                // of the workers there are, not of the threads asked: 2 * Integer.MAX_VALUE is negative
+                if (inFlight.size() >= 2 * workers) {
                     sink.accept(get(inFlight.poll()));
                 }
                 inFlight.add(pool.submit(j));

@@ -43,6 +43,32 @@ class MatchParametersTest {
     }
 
     @Test
+    void everyNumberHasARangeThatHoldsItsDefaultAndRefusesWhatLiesBeyond() {
+        for (MatchParameter p : MatchParameters.ALL) {
+            Class<?> t = MatchParameters.type(p);
+            boolean number = t == int.class || t == long.class || t == double.class;
+            if (!number || p.codec() != null) {
+                continue;
+            }
+            assertTrue(p.range() != null, p.flag() + " has no range");
+            assertTrue(p.range().contains((Number) MatchParameters.defaultValue(p)), p.flag() + " default");
+            Object beyond = t == double.class ? (Object) (p.range().most() * 10 + 1)
+                    : t == int.class ? (Object) (int) (p.range().most() + 1) : (Object) (long) (p.range().most() + 1);
+            if (Double.isInfinite(p.range().most())) {
+                beyond = p.range().least();
+            }
+            Map<MatchParameter, Object> v = Map.of(p, beyond);
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> {
+                MatchParameters.matchOptions(v);
+                MatchParameters.tripOptions(v);
+                MatchParameters.loadOptions(v);
+            }, p.flag() + " " + beyond);
+            assertTrue(MatchParameters.inNames(e.getMessage(), "--").startsWith(p.flag() + " must be in "),
+                    e.getMessage());
+        }
+    }
+
+    @Test
     void defaultsAreTheRecordsDefaults() {
         assertEquals(5.0, MatchParameters.defaultValue(named("min-distance")));
         assertEquals("2", named("tp-lag").format(MatchParameters.defaultValue(named("tp-lag"))));

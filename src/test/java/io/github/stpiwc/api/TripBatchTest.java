@@ -87,6 +87,15 @@ class TripBatchTest {
     }
 
     @Test
+    void asManyThreadsAsAnIntHoldsStillHandTheResultsOnInOrder() throws Exception {
+        // 2 * Integer.MAX_VALUE is negative: the window of jobs in flight was, and the queue polled empty
+        List<Callable<Integer>> work = List.of(() -> 0, () -> 1, () -> 2);
+        List<Integer> order = new ArrayList<>();
+        TripBatch.inOrder(work, Integer.MAX_VALUE, order::add);
+        assertEquals(List.of(0, 1, 2), order);
+    }
+
+    @Test
     void aPlanRunsMapByMapHandingEachTripToTheSinkInPlanOrder() throws Exception {
         Path dir = Path.of("data/kubicka/00000051");
         Trajectory whole = MapMatching.readTrip(dir.resolve("track.csv"), TripOptions.defaults());
