@@ -101,6 +101,19 @@ public final class MapMatching {
         return new TripReader(options).readAll(fileOrFolder);
     }
 
+    /**
+     * Reads the trips of a folder (every {@code .csv} and {@code .gpx} in it), saying which entries it
+     * skipped: those that are not regular files (never opened), and, when asked, the files that
+     * cannot be read as trips.
+     *
+     * @param goOnPastBadFiles whether a file that cannot be read is skipped rather than stop the reading
+     * @throws io.github.stpiwc.InputException naming the folder, or the file that cannot be read
+     */
+    public static TripReader.Folder readTripFolder(Path folder, TripOptions options, boolean goOnPastBadFiles) {
+        Activity.begin("reading the trips of " + folder);
+        return new TripReader(options).readFolder(folder, goOnPastBadFiles);
+    }
+
     /** Reads every trip of a stream, as {@link #readTrips(Path, TripOptions)}; {@code name} names it in messages. */
     public static List<Trajectory> readTrips(InputStream in, String name, TripOptions options) {
         Activity.begin("reading the trips of " + name);
@@ -132,6 +145,13 @@ public final class MapMatching {
             }
         }
         return new Applicable(run, skipped);
+    }
+
+    /** Strategies as a message lists them: "TP and nearest". */
+    private static String names(Set<Strategy> strategies) {
+        List<String> codes = strategies.stream().map(Strategy::code).toList();
+        return codes.size() == 1 ? codes.get(0) : String.join(", ", codes.subList(0, codes.size() - 1)) + " and "
+                + codes.get(codes.size() - 1);
     }
 
     /** A fresh matcher of a strategy for one trip, on a network, with the parameters. */
@@ -181,10 +201,18 @@ public final class MapMatching {
             need = Math.max(need, s.minFixes());
         }
         if (t.size() < need) {
+            Set<Strategy> would = EnumSet.noneOf(Strategy.class);
+            for (Strategy s : Strategy.values()) {
+                if (t.size() >= Math.max(1, s.minFixes()) && (t.timed() || !s.needsTime())) {
+                    would.add(s);
+                }
+            }
             throw new TripTooShortException(t.source() + ": " + t.size() + " point" + (t.size() == 1 ? "" : "s")
                     + (t.skippedRows() > 0 ? " (" + t.skippedRows() + " bad rows skipped)" : "")
                     + ": nothing to match (" + (need == 3
-                    ? "STP-IWC needs at least 3: the window of two fixes matches the third)" : "no fix)"));
+                    ? "STP-IWC needs at least 3: the window of two fixes matches the third)" : "no fix)")
+                    + (would.isEmpty() ? "" : "; " + names(would) + " match " + (t.size() == 1 ? "it" : "them")
+                    + ": ask for " + (would.size() == 1 ? "it" : "them") + " alone"), would);
         }
         for (Strategy s : strategies) {
             if (s.needsTime() && !t.timed()) {

@@ -6,6 +6,7 @@ import com.fasterxml.jackson.core.JsonGenerator;
 import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchPlan;
 import io.github.stpiwc.bench.MatchBenchmark;
+import io.github.stpiwc.flags.OptionRanges;
 import io.github.stpiwc.gpx.AtomicFile;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.trajectory.Trajectory;
@@ -24,7 +25,6 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
 
 /** {@code bench}: load and matching speed on a map and a trip. */
@@ -34,6 +34,12 @@ import picocli.CommandLine.Spec;
                 + "full scan, and the size of a trip's online state as a streaming engine checkpoints it (Java "
                 + "serialization). Single-threaded: figures are for one core."})
 final class BenchCommand implements Callable<Integer> {
+
+    /** The most loads of the map, passes over the trip, full-scan points and matchers held that bench makes. */
+    static final int MAX_LOAD_RUNS = 1_000;
+    static final int MAX_PASSES = 100_000;
+    static final int MAX_FULL_SCAN_POINTS = 10_000_000;
+    static final int MAX_MATCHERS_HELD = 100_000;
 
     @Spec
     CommandSpec spec;
@@ -78,11 +84,18 @@ final class BenchCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (loadRuns < 1 || warmup < 0 || passes < 1 || fullScanPoints < 3 || matcherHeap < 0) {
-            throw new ParameterException(spec.commandLine(), "--load-runs and --passes must be >= 1, --warmup and "
-                    + "--matcher-heap >= 0, --full-scan-points >= 3");
+        OptionRanges.require(spec.commandLine(), "--load-runs", loadRuns, 1, MAX_LOAD_RUNS);
+        OptionRanges.require(spec.commandLine(), "--warmup", warmup, 0, MAX_PASSES);
+        OptionRanges.require(spec.commandLine(), "--passes", passes, 1, MAX_PASSES);
+        OptionRanges.require(spec.commandLine(), "--full-scan-points", fullScanPoints, 3, MAX_FULL_SCAN_POINTS);
+        OptionRanges.require(spec.commandLine(), "--matcher-heap", matcherHeap, 0, MAX_MATCHERS_HELD);
+        var options = matching.matchOptions(); // refused before anything is read, as the options above
+        var budgets = matching.loadOptions();
+        var tripOptions = matching.tripOptions();
+        if (json != null) {
+            OutputPaths.refuseInputs(spec.commandLine(), Map.of("--json", json), inputs());
         }
-        Trajectory t = MapMatching.readTrip(trip, matching.tripOptions());
+        Trajectory t = MapMatching.readTrip(trip, tripOptions);
         MatchPlan plan = MatchPlan.ofTrips(osm, List.of(t), matching.variantSet(), MatchPlan.Coverage.EVERY_STRATEGY,
                 p -> { });
         if (plan.firstRefusal() != null) {
@@ -91,8 +104,7 @@ final class BenchCommand implements Callable<Integer> {
         if (!Files.isRegularFile(osm)) {
             throw new io.github.stpiwc.InputException(osm, 0, 0, "no such file");
         }
-        MatchBenchmark.Figures f = MatchBenchmark.run(osm, matching.roadProfile(), matching.loadOptions(), t,
-                matching.matchOptions(),
+        MatchBenchmark.Figures f = MatchBenchmark.run(osm, matching.roadProfile(), budgets, t, options,
                 new ArrayList<>(plan.trips().get(0).strategies()),
                 new MatchBenchmark.Settings(loadRuns, warmup, passes, fullScanPoints, matcherHeap));
         PrintWriter out = spec.commandLine().getOut();
@@ -126,6 +138,14 @@ final class BenchCommand implements Callable<Integer> {
             AtomicFile.write(json, p -> writeJson(p, f));
         }
         return ExitCodes.OK;
+    }
+
+    /** The files bench reads, by flag. */
+    private Map<String, Path> inputs() {
+        Map<String, Path> in = new java.util.LinkedHashMap<>();
+        in.put("--osm", osm);
+        in.put("--trip", trip);
+        return in;
     }
 
     /** The garbage collectors of this JVM, as it names them (G1 by default; Parallel with -XX:+UseParallelGC). */

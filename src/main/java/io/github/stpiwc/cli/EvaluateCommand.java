@@ -123,13 +123,19 @@ final class EvaluateCommand implements Callable<Integer> {
             throw new ParameterException(spec.commandLine(),
                     "--html draws one trip: use it with --osm, --trip and --truth, not with --dataset");
         }
+        MatchOptions options = matching.matchOptions(); // refused before anything is read
+        LoadOptions budgets = matching.loadOptions();
+        var tripOptions = matching.tripOptions();
+        Map<String, Path> outputs = new LinkedHashMap<>();
+        outputs.put("--html", html);
+        outputs.put("--json", json);
+        outputs.put("--per-point", perPoint);
+        OutputPaths.refuseInputs(spec.commandLine(), outputs, inputs());
         for (Path file : new Path[] {html, json, perPoint}) {
             if (file != null) {
                 AtomicFile.checkWritable(file); // before the run: not after minutes of matching
             }
         }
-        MatchOptions options = matching.matchOptions();
-        LoadOptions budgets = matching.loadOptions();
         Evaluator evaluator = new Evaluator(options);
         Set<Strategy> strategies = matching.variantSet();
         Set<Strategy> scored = EnumSet.noneOf(Strategy.class);
@@ -137,7 +143,6 @@ final class EvaluateCommand implements Callable<Integer> {
         if (!noNearest) {
             scored.add(Strategy.NEAREST);
         }
-        var tripOptions = matching.tripOptions();
         List<Dataset.Track> tracks = source.single != null
                 ? List.of(new Dataset.Track(source.single.trip.getFileName().toString(), source.single.osm,
                         source.single.trip, source.single.truth))
@@ -208,6 +213,23 @@ final class EvaluateCommand implements Callable<Integer> {
             AtomicFile.write(perPoint, p -> ReportFormats.writePerPoint(p, report));
         }
         return ExitCodes.OK;
+    }
+
+    /**
+     * The files and folders evaluate reads, by flag: an output must be none of them (nor a track's file
+     * of a dataset, which lies in its folder).
+     */
+    private Map<String, Path> inputs() {
+        Map<String, Path> in = new LinkedHashMap<>();
+        if (source.single != null) {
+            in.put("--osm", source.single.osm);
+            in.put("--trip", source.single.trip);
+            in.put("--truth", source.single.truth);
+        } else {
+            in.put("--dataset", source.dataset.dir);
+        }
+        peers.forEach((name, folder) -> in.put("--peer " + name, folder));
+        return in;
     }
 
     /** Per peer, the table of each track; a usage error when a track has none or a name is taken. */

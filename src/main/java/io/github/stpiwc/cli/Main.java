@@ -7,6 +7,7 @@ import io.github.stpiwc.flags.Remedies;
 import io.github.stpiwc.flags.UsageErrors;
 import io.github.stpiwc.flags.VersionText;
 import io.github.stpiwc.gpx.OutputException;
+import io.github.stpiwc.matching.Strategy;
 import java.io.PrintWriter;
 import java.util.Arrays;
 import picocli.CommandLine.Command;
@@ -54,7 +55,8 @@ public final class Main implements Runnable {
         cli.setCaseInsensitiveEnumValuesAllowed(true);
         cli.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
             PrintWriter w = commandLine.getErr();
-            w.println("stp-iwc: " + oneLine(e));
+            // a file's name or a value quoted from it never breaks the line nor forges another
+            w.println("stp-iwc: " + InputException.printable(oneLine(e)));
             if (exitCodeOf(e) == ExitCodes.INTERNAL && debug) {
                 e.printStackTrace(w);
             }
@@ -64,7 +66,10 @@ public final class Main implements Runnable {
         cli.setParameterExceptionHandler((e, args1) -> {
             CommandLine c = e.getCommandLine();
             c.getErr().println(UsageErrors.told("stp-iwc", e));
-            c.getErr().println("Try '" + c.getCommandSpec().qualifiedName() + " --help' for the options and their units.");
+            if (!(e instanceof OutputPaths.OutputIsInput)) {
+                c.getErr().println("Try '" + c.getCommandSpec().qualifiedName() + " --help' for the options and their "
+                        + "units.");
+            }
             c.getErr().flush();
             return ExitCodes.USAGE;
         });
@@ -98,6 +103,10 @@ public final class Main implements Runnable {
     private static String oneLine(Exception e) {
         if (e instanceof InputException ie) {
             return ie.messageWithRemedy(Remedies.inFlags(ie.remedy()));
+        }
+        if (e instanceof TripTooShortException t && !t.wouldMatch().isEmpty()) {
+            return t.getMessage() + " (--variant " + String.join(",", t.wouldMatch().stream().map(Strategy::code)
+                    .toList()) + ")";
         }
         if (e instanceof OutputException || e instanceof TripTooShortException) {
             return String.valueOf(e.getMessage()).replace('\n', ' ');

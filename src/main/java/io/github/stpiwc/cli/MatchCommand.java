@@ -1,34 +1,30 @@
 package io.github.stpiwc.cli;
 
+import io.github.stpiwc.InputException;
 import io.github.stpiwc.api.MapCoverage;
-import io.github.stpiwc.api.MapMatching;
 import io.github.stpiwc.api.MatchPlan;
 import io.github.stpiwc.api.TripBatch;
 import io.github.stpiwc.api.TripTooShortException;
 import io.github.stpiwc.api.Dataset;
+import io.github.stpiwc.flags.OptionRanges;
 import io.github.stpiwc.gpx.AtomicFile;
 import io.github.stpiwc.gpx.MatchesCsv;
 import io.github.stpiwc.gpx.OutputDirectory;
 import io.github.stpiwc.gpx.OutputException;
-import io.github.stpiwc.gpx.RunFiles;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.Route;
 import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.TurnRestrictions;
-import io.github.stpiwc.osm.LoadedNetwork;
-import io.github.stpiwc.osm.OsmLoadReport;
 import io.github.stpiwc.report.HtmlReport;
 import io.github.stpiwc.report.ReportInput;
 import io.github.stpiwc.trajectory.Trajectory;
-import io.github.stpiwc.trajectory.TripOptions;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
-import java.util.ArrayList;
-import java.util.HashSet;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -80,9 +76,19 @@ final class MatchCommand implements Callable<Integer> {
                     + "once, and each track gets its own folder in the run.")
     Path dataset;
 
+    /** The most trips matched at once. */
+    static final int MAX_THREADS = 1024;
+
     @Option(names = "--threads", paramLabel = "N",
-            description = "Trips matched at once (default: the machine's cores, ${DEFAULT-VALUE}).")
-    int threads = Runtime.getRuntime().availableProcessors();
+            description = "Trips matched at once, 1 to " + MAX_THREADS + " (default: the machine's cores, "
+                    + "${DEFAULT-VALUE}).")
+    int threads = Math.min(Runtime.getRuntime().availableProcessors(), MAX_THREADS);
+
+    @Option(names = "--skip-bad-trips",
+            description = "With --trip DIR or --dataset: skip a trip file that cannot be read (named on stderr, "
+                    + "with why), match the others and write their outputs, then exit 3, listing the files skipped; "
+                    + "without it such a file stops the run before any matching.")
+    boolean skipBadTrips;
 
     @Option(names = "--out", paramLabel = "DIR", defaultValue = "gpx-out",
             description = "Output folder, created if missing (default: ${DEFAULT-VALUE}).")
@@ -112,25 +118,25 @@ final class MatchCommand implements Callable<Integer> {
             throw new ParameterException(spec.commandLine(), "give both --osm and --trip, or neither to match the "
                     + "bundled sample (" + SAMPLE_OSM + ", " + SAMPLE_TRIP + ")");
         }
-        if (threads < 1) {
-            throw new ParameterException(spec.commandLine(), "--threads must be at least 1, got " + threads);
-        }
+        OptionRanges.require(spec.commandLine(), "--threads", threads, 1, MAX_THREADS);
         var options = matching.matchOptions();
         var variants = matching.variantSet();
         var tripOptions = matching.tripOptions();
         var profile = matching.roadProfile();
         var budgets = matching.loadOptions(); // refused before anything is read, as the other options
         if (html != null) {
+            OutputPaths.refuseInputs(spec.commandLine(), Map.of("--html", html), inputs());
             AtomicFile.checkWritable(html); // before the run, like --out: not after minutes of matching
         }
         try (OutputDirectory dir = OutputDirectory.open(out, LocalDateTime.now())) {
-            MatchPlan plan = plan(variants, tripOptions, stderr);
+            TripFiles read = new TripFiles(trip, dataset, skipBadTrips, tripOptions, stderr);
+            MatchPlan plan = plan(variants, read, stderr);
             int tripCount = plan.matchedTrips();
             boolean many = tripCount > 1 || dataset != null;
             if (html != null && many) {
                 throw new ParameterException(spec.commandLine(), "--html draws one trip; this run has " + tripCount);
             }
-            Run run = new Run(dir, many);
+            MatchRun run = new MatchRun(dir, plan, many, noGpx, profile, stderr); // the trips' folders, made now
             try (MatchesCsv.TableWriter table = MatchesCsv.open(dir.stage("matches.csv"));
                  ProgressBar bar = progressBar(tripCount)) {
                 TripBatch.run(plan, profile, budgets, options, threads, done -> {
@@ -144,10 +150,12 @@ final class MatchCommand implements Callable<Integer> {
                 written.add("one folder per trip with its route files");
             }
             dir.commit();
-            run.report.forEach(stdout::println);
-            stdout.printf(Locale.ROOT, "wrote %s%s to %s (the latest run is also %s)%n",
-                    run.files > 0 ? run.files + " GPX files, " : "", String.join(", ", written), dir.runFolder(),
-                    out.resolve(OutputDirectory.LATEST));
+            run.print(stdout);
+            Path latest = dir.latest();
+            say(stdout, String.format(Locale.ROOT, "wrote %s%s to %s%s", run.files > 0 ? run.files + " GPX files, "
+                    : "", String.join(", ", written), dir.runFolder(), latest == null ? ""
+                    : latest.getFileName().toString().equals(OutputDirectory.LATEST)
+                    ? " (the latest run is also " + latest + ")" : " (" + latest + " names it as the latest run)"));
             if (!run.anyMatched) {
                 warnNoMatch(stderr, many ? null : run.single.trip().trajectory(), many ? null : run.single.network());
             }
@@ -155,70 +163,12 @@ final class MatchCommand implements Callable<Integer> {
                 writeHtml(stdout, html, new ReportInput(trip.getFileName().toString(), run.single.network(),
                         run.single.trip().trajectory(), run.single.results(), null));
             }
+            if (read.tellSkipped(stderr)) {
+                return ExitCodes.BAD_INPUT;
+            }
             return run.anyMatched ? ExitCodes.OK : ExitCodes.NO_MATCH;
         } catch (IOException e) {
             throw new OutputException(out + ": cannot write (" + e.getMessage() + ")");
-        }
-    }
-
-    /**
-     * What a run has written so far: each trip's files and rows as it comes, and the lines of the
-     * report (the map line before its first trip, a trip line and a line per variant).
-     */
-    private final class Run {
-        final OutputDirectory dir;
-        final boolean many;
-        final List<String> report = new ArrayList<>();
-        final List<String> written = new ArrayList<>();
-        final Set<String> folders = new HashSet<>();
-        int files;
-        boolean anyMatched;
-        LoadedNetwork lastMap;
-        /** The trip of a one-trip run, kept for its HTML report and its warning. */
-        TripBatch.Done single;
-
-        Run(OutputDirectory dir, boolean many) {
-            this.dir = dir;
-            this.many = many;
-        }
-
-        void write(TripBatch.Done j, MatchesCsv.TableWriter table) throws IOException {
-            RoadNetwork network = j.network();
-            if (j.map() != lastMap) {
-                lastMap = j.map();
-                OsmLoadReport load = j.map().report();
-                report.add(String.format(Locale.ROOT, "map %s: %d road segments, %d nodes (profile %s; %d of %d ways "
-                                + "kept, %d cut at missing nodes, %d without two known nodes%s)%s", j.trip().osm(),
-                        load.segments(), load.roadNodes(), matching.roadProfile().cliName(), load.waysKept(),
-                        load.waysSeen(), load.waysCut(), load.waysWithoutNodes(), load.dropped(),
-                        turns(network.turnRestrictions())));
-            }
-            MapCoverage coverage = MapCoverage.of(j.trip().trajectory(), network);
-            String cover = coverage.warning();
-            // a single trip's swap is said by the no-match warning, with both extents
-            if (cover != null && (many || !coverage.fitsSwapped())) {
-                spec.commandLine().getErr().printf(Locale.ROOT, "stp-iwc: warning: %s%s: %s%n",
-                        j.trip().trajectory().source(), many ? " (trip " + j.trip().name() + ")" : "", cover);
-            }
-            String prefix = many ? folderOf(j.trip().name(), folders) + "/" : "";
-            if (!noGpx) {
-                files += RunFiles.writeCandidates(dir, prefix, j.results());
-            }
-            for (String name : RunFiles.writeRoutes(dir, prefix, j.results(), network)) {
-                if (!many) {
-                    written.add(name);
-                }
-            }
-            table.trip(j.trip().name(), j.results().values());
-            Trajectory t = j.trip().trajectory();
-            report.add(String.format(Locale.ROOT, "trip %s%s: %d points%s (%s)", many ? t.name() + " of " : "",
-                    t.source(), t.size(), t.skippedRows() > 0 ? ", " + t.skippedRows() + " bad rows skipped"
-                            : "", t.readAs().isEmpty() ? "read as given" : t.readAs()));
-            for (MatchResult r : j.results().values()) {
-                report.add((many ? "  " : "") + summaryLine(r, network));
-                anyMatched |= r.matched() > 0;
-            }
-            single = many ? null : j;
         }
     }
 
@@ -232,9 +182,13 @@ final class MatchCommand implements Callable<Integer> {
                 t.unresolved(), t.notApplied());
     }
 
-    private List<Trajectory> readTrips(TripOptions tripOptions) {
-        return trip.toString().equals("-") ? MapMatching.readTrips(System.in, "-", tripOptions)
-                : MapMatching.readTrips(trip, tripOptions);
+    /** The files the run reads, by flag: an output must be none of them. */
+    private Map<String, Path> inputs() {
+        Map<String, Path> in = new LinkedHashMap<>();
+        in.put("--osm", osm);
+        in.put("--trip", trip);
+        in.put("--dataset", dataset);
+        return in;
     }
 
     /**
@@ -246,16 +200,16 @@ final class MatchCommand implements Callable<Integer> {
      *
      * @throws TripTooShortException when no trip is left to match
      */
-    private MatchPlan plan(Set<Strategy> asked, TripOptions tripOptions, PrintWriter stderr) {
+    private MatchPlan plan(Set<Strategy> asked, TripFiles read, PrintWriter stderr) {
         MatchPlan plan;
         if (dataset != null) {
-            plan = MatchPlan.ofDataset(Dataset.tracks(dataset, null, null, false),
-                    file -> MapMatching.readTrips(file, tripOptions), asked, MatchPlan.Coverage.THOSE_THAT_CAN,
-                    t -> tell(t, stderr, true));
+            plan = MatchPlan.ofDataset(Dataset.tracks(dataset, null, null, false), read::ofTrack, asked,
+                    MatchPlan.Coverage.THOSE_THAT_CAN, t -> tell(t, stderr, true));
         } else {
-            plan = MatchPlan.ofTrips(osm, readTrips(tripOptions), asked, MatchPlan.Coverage.THOSE_THAT_CAN,
+            plan = MatchPlan.ofTrips(osm, read.trips(), asked, MatchPlan.Coverage.THOSE_THAT_CAN,
                     t -> tell(t, stderr, false));
         }
+        read.refuseWhenNoneRead();
         stderr.flush();
         if (plan.maps().isEmpty()) {
             TripTooShortException refusal = plan.firstRefusal();
@@ -269,20 +223,25 @@ final class MatchCommand implements Callable<Integer> {
     private static void tell(MatchPlan.Trip t, PrintWriter stderr, boolean inDataset) {
         Trajectory read = t.trajectory();
         for (String w : read.warnings()) {
-            stderr.printf(Locale.ROOT, "stp-iwc: warning: %s%s: %s%n", read.source(),
-                    t.sourceTrips() > 1 ? " (trip " + read.name() + ")" : "", w);
+            say(stderr, String.format(Locale.ROOT, "stp-iwc: warning: %s%s: %s", read.source(),
+                    t.sourceTrips() > 1 ? " (trip " + read.name() + ")" : "", w));
         }
         if (t.tooShort() != null) {
             if (t.sourceTrips() > 1 || inDataset) {
-                stderr.printf(Locale.ROOT, "stp-iwc: warning: trip %s skipped: %s%n", read.name(),
-                        t.tooShort().getMessage());
+                say(stderr, String.format(Locale.ROOT, "stp-iwc: warning: trip %s skipped: %s", read.name(),
+                        t.tooShort().getMessage()));
             }
             return;
         }
         for (Map.Entry<Strategy, String> skip : t.skipped().entrySet()) {
-            stderr.printf(Locale.ROOT, "stp-iwc: %s skipped for trip %s: %s%n", skip.getKey(), read.name(),
-                    skip.getValue());
+            say(stderr, String.format(Locale.ROOT, "stp-iwc: %s skipped for trip %s: %s", skip.getKey(), read.name(),
+                    skip.getValue()));
         }
+    }
+
+    /** Prints a line of output, a file's or trip's name in it printable: a newline or NUL in one is escaped. */
+    static void say(PrintWriter w, String line) {
+        w.println(InputException.printable(line));
     }
 
     private static void step(ProgressBar bar) {
@@ -301,42 +260,29 @@ final class MatchCommand implements Callable<Integer> {
                 .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(250).build();
     }
 
-    /** A folder name for a trip: its name with characters unsafe in file names replaced, made unique. */
-    static String folderOf(String tripName, Set<String> taken) {
-        String base = tripName.replaceAll("[^A-Za-z0-9._-]", "_");
-        if (base.isEmpty() || base.startsWith(".")) {
-            base = "trip" + base;
-        }
-        String name = base;
-        for (int k = 2; !taken.add(name); k++) {
-            name = base + "_" + k;
-        }
-        return name;
-    }
-
     /**
      * Says on stderr that no strategy matched a single point, and when the trip lies wholly outside
      * the map's roads, both extents: the map is then most likely not the trip's.
      */
     private void warnNoMatch(PrintWriter err, Trajectory t, RoadNetwork network) {
         if (t == null) {
-            err.printf(Locale.ROOT, "stp-iwc: warning: no point of any trip matched a road (exit code %d)%n",
-                    ExitCodes.NO_MATCH);
+            say(err, String.format(Locale.ROOT, "stp-iwc: warning: no point of any trip matched a road (exit code %d)",
+                    ExitCodes.NO_MATCH));
             err.flush();
             return;
         }
         Envelope tripBox = t.extent();
         Envelope roadBox = network.extent();
         if (!tripBox.intersects(roadBox)) {
-            err.printf(Locale.ROOT, "stp-iwc: warning: no point matched: trip %s (lat %.4f..%.4f, lon %.4f..%.4f) lies "
-                            + "outside the roads of map %s (lat %.4f..%.4f, lon %.4f..%.4f): %s%n",
+            say(err, String.format(Locale.ROOT, "stp-iwc: warning: no point matched: trip %s (lat %.4f..%.4f, lon "
+                            + "%.4f..%.4f) lies outside the roads of map %s (lat %.4f..%.4f, lon %.4f..%.4f): %s",
                     trip, tripBox.getMinY(), tripBox.getMaxY(), tripBox.getMinX(), tripBox.getMaxX(), osm,
                     roadBox.getMinY(), roadBox.getMaxY(), roadBox.getMinX(), roadBox.getMaxX(),
                     MapCoverage.of(t, network).fitsSwapped() ? "the trip fits the map with latitude and longitude "
-                            + "swapped (--lat-column/--lon-column)" : "is it this trip's map?");
+                            + "swapped (--lat-column/--lon-column)" : "is it this trip's map?"));
         } else {
-            err.printf(Locale.ROOT, "stp-iwc: warning: no point of trip %s matched a road of map %s (exit code %d)%n",
-                    trip, osm, ExitCodes.NO_MATCH);
+            say(err, String.format(Locale.ROOT, "stp-iwc: warning: no point of trip %s matched a road of map %s (exit "
+                    + "code %d)", trip, osm, ExitCodes.NO_MATCH));
         }
         err.flush();
     }

@@ -1,7 +1,11 @@
 package io.github.stpiwc.cli;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
 import io.github.stpiwc.Fixtures;
 import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -30,6 +34,8 @@ class BadTripCliTest {
             timestamp_out_of_range.csv           | 3 | 3  | unreadable timestamp '266333333333333310000000000000'
             latin1_encoding.csv                  | 3 | 3  | not UTF-8 text
             utf8_then_latin1.csv                 | 3 | 5  | not UTF-8 text
+            quote_inside_quoted_field.csv        | 3 | 3  | malformed CSV: a quoted field goes on after its closing quote
+            html_error_page.csv                  | 3 | 1  | an HTML page, not a trip (CSV or GPX)
             header_only.csv                      | 5 |    | 0 points: nothing to match
             one_point.csv                        | 5 |    | 1 point: nothing to match
             two_points.csv                       | 5 |    | 2 points: nothing to match
@@ -54,5 +60,23 @@ class BadTripCliTest {
         CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", trip.toString(), "--out", out.toString())
                 .assertFailed(exitCode, trip, location == null ? "" : location, problem);
         CliRun.assertNothingIn(out);
+    }
+
+    @Test
+    void aTripOfOneOrTwoPointsPointsToTheStrategiesThatMatchIt() {
+        for (String fixture : List.of("two_points.csv", "one_point.gpx")) {
+            Path trip = Fixtures.trip(fixture);
+            String points = fixture.startsWith("two") ? "2 points" : "1 point";
+            CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", trip.toString(), "--out",
+                            tmp.resolve("out").toString())
+                    .assertFailed(ExitCodes.NOTHING_TO_MATCH, trip, "", points + ": nothing to match (STP-IWC needs at "
+                            + "least 3: the window of two fixes matches the third); TP and nearest match "
+                            + (points.startsWith("2") ? "them: ask for them alone (--variant TP,nearest)"
+                            : "it: ask for them alone (--variant TP,nearest)"));
+            CliRun tp = CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", trip.toString(),
+                    "--variant", "TP,nearest", "--out", tmp.resolve("tp").toString());
+            assertEquals(ExitCodes.OK, tp.exitCode(), tp.err());
+        }
+        CliRun.assertNothingIn(tmp.resolve("out"));
     }
 }

@@ -108,6 +108,27 @@ class ManyTripsCliTest {
     }
 
     @Test
+    void aTripsNameOfANewlineOrNulCannotForgeALineOfTheReport() throws Exception {
+        String forged = "TP:  200 points, 200 matched, 0 restarts, route 9.99 km in 1 part, 1.0 ms";
+        List<String> rows = new ArrayList<>(List.of("trip_id," + Files.readAllLines(trips.resolve("a.csv")).get(0)));
+        for (String r : Files.readAllLines(trips.resolve("a.csv")).subList(1, 101)) {
+            rows.add("\"x\n" + forged + "\"," + r);
+        }
+        for (String r : Files.readAllLines(trips.resolve("b.csv")).subList(1, 101)) {
+            rows.add("\"y\u0000z\"," + r);
+        }
+        Path file = Files.write(tmp.resolve("names.csv"), rows);
+        CliRun run = match(file.toString(), tmp.resolve("names"), "--variant", "TP");
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        for (String printed : List.of(run.out(), run.err())) {
+            assertTrue(printed.lines().noneMatch(l -> l.startsWith("TP:  200 points")), printed);
+            assertTrue(printed.indexOf('\u0000') < 0, "no NUL printed");
+        }
+        assertTrue(run.out().contains("trip x\\n" + forged + " of " + file + ": 100 points"), run.out());
+        assertTrue(run.out().contains("trip y\\u0000z of " + file + ": 100 points"), run.out());
+    }
+
+    @Test
     void tripColumnNoneReadsAFileAsOneTrip() throws Exception {
         List<String> rows = new ArrayList<>(List.of("trip_id," + Files.readAllLines(trips.resolve("a.csv")).get(0)));
         for (String r : Files.readAllLines(trips.resolve("a.csv")).subList(1, 201)) {

@@ -1,6 +1,7 @@
 package io.github.stpiwc.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -127,5 +128,45 @@ class OutputFolderCliTest {
         assertEquals(firstGpx, CliRun.filesIn(first.run(), ".gpx"), "first run's GPX files kept");
         assertEquals(out.resolve(second.stamp()).toRealPath(), out.resolve("latest").toRealPath());
         assertEquals(first.gpxFiles(), second.gpxFiles());
+    }
+
+    @Test
+    void anOutputLinkToNothingIsSaidToBeOneBeforeAnyInputIsRead() throws IOException {
+        Path gone = tmp.resolve("unmounted").resolve("runs");
+        Path link = Files.createSymbolicLink(tmp.resolve("runs"), gone);
+        for (Path out : List.of(link, link.resolve("today"))) {
+            CliRun.of("match", "--osm", Fixtures.SAMPLE_OSM.toString(), "--trip", tmp.resolve("missing.csv").toString(),
+                            "--out", out.toString())
+                    .assertFailed(ExitCodes.OUTPUT, link, "", "is a link to " + gone + ", which does not exist");
+        }
+        assertTrue(Files.isSymbolicLink(link) && !Files.exists(gone), "the link is left as it is");
+    }
+
+    @Test
+    void aLatestThatIsTheUsersOwnFolderOrFileIsLeftAndNotSaidToBeTheRun() throws IOException {
+        Path out = tmp.resolve("out");
+        Path mine = Files.createDirectories(out.resolve("latest"));
+        Files.writeString(mine.resolve("notes.txt"), "mine");
+        CliRun run = match(out);
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertEquals("mine", Files.readString(mine.resolve("notes.txt")));
+        assertTrue(Files.isDirectory(mine, java.nio.file.LinkOption.NOFOLLOW_LINKS), "not replaced by a link");
+        String wrote = run.out().lines().filter(l -> l.startsWith("wrote ")).findFirst().orElseThrow();
+        assertFalse(wrote.contains("the latest run is also"), wrote);
+        assertTrue(wrote.endsWith(" (" + out.resolve("latest.txt") + " names it as the latest run)"), wrote);
+        String stamp = Files.readString(out.resolve("latest.txt")).strip();
+        assertTrue(Files.isRegularFile(out.resolve(stamp).resolve("matches.csv")), stamp);
+
+        Path other = tmp.resolve("other");
+        Files.createDirectories(other);
+        Files.writeString(other.resolve("latest"), "my own file");
+        Files.writeString(other.resolve("latest.txt"), "my own notes");
+        CliRun again = match(other);
+        assertEquals(ExitCodes.OK, again.exitCode(), again.err());
+        assertEquals("my own file", Files.readString(other.resolve("latest")));
+        assertEquals("my own notes", Files.readString(other.resolve("latest.txt")));
+        String said = again.out().lines().filter(l -> l.startsWith("wrote ")).findFirst().orElseThrow();
+        String run2 = namesIn(other).stream().filter(n -> n.matches("\\d{4}(_\\d{2}){5}")).findFirst().orElseThrow();
+        assertTrue(said.endsWith(" to " + other.resolve(run2)), "no pointer named: " + said);
     }
 }
