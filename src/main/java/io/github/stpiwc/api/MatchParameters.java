@@ -213,14 +213,16 @@ public final class MatchParameters {
      * @throws IllegalArgumentException when a record refuses the values, naming its components (see {@link #inNames})
      */
     public static MatchOptions matchOptions(Map<MatchParameter, Object> values) {
+        MatchOptions built = build(MatchOptions.defaults(), "", values, matching());
         requireInRange(values, matching());
-        return build(MatchOptions.defaults(), "", values, matching());
+        return built;
     }
 
     /** The trip options of some parameter values, as {@link #matchOptions}. */
     public static TripOptions tripOptions(Map<MatchParameter, Object> values) {
+        TripOptions built = build(TripOptions.defaults(), "", values, EnumSet.of(Group.TRIP));
         requireInRange(values, EnumSet.of(Group.TRIP));
-        return build(TripOptions.defaults(), "", values, EnumSet.of(Group.TRIP));
+        return built;
     }
 
     /**
@@ -230,13 +232,16 @@ public final class MatchParameters {
      * @throws IllegalArgumentException when the record refuses a value (naming its component)
      */
     public static LoadOptions loadOptions(Map<MatchParameter, Object> values) {
+        LoadOptions built = build(LoadOptions.defaults(), "", values, EnumSet.of(Group.MAP));
         requireInRange(values, EnumSet.of(Group.MAP));
-        return build(LoadOptions.defaults(), "", values, EnumSet.of(Group.MAP));
+        return built;
     }
 
     /**
      * Refuses the first value, in the order of help, outside its parameter's range: the message names
      * its component (told with the parameter's name by {@link #inNames}), the range and the unit.
+     * Checked once the records are built, so that a value a record refuses is told in the record's
+     * words, as before; the ranges add the bounds the records do not have (most of them upper ones).
      */
     private static void requireInRange(Map<MatchParameter, Object> values, Set<Group> groups) {
         for (MatchParameter p : ALL) {

@@ -43,7 +43,7 @@ class MatchParametersTest {
     }
 
     @Test
-    void everyNumberHasARangeThatHoldsItsDefaultAndRefusesWhatLiesBeyond() {
+    void everyNumberHasARangeThatHoldsItsDefaultAndRefusesWhatLiesPastItsMost() {
         for (MatchParameter p : MatchParameters.ALL) {
             Class<?> t = MatchParameters.type(p);
             boolean number = t == int.class || t == long.class || t == double.class;
@@ -52,12 +52,15 @@ class MatchParametersTest {
             }
             assertTrue(p.range() != null, p.flag() + " has no range");
             assertTrue(p.range().contains((Number) MatchParameters.defaultValue(p)), p.flag() + " default");
+            if (Double.isInfinite(p.range().most())) {
+                continue; // --tp-max-wait: Infinity is a value (until the vehicle moves), its least the record's
+            }
             Object beyond = t == double.class ? (Object) (p.range().most() * 10 + 1)
                     : t == int.class ? (Object) (int) (p.range().most() + 1) : (Object) (long) (p.range().most() + 1);
-            if (Double.isInfinite(p.range().most())) {
-                beyond = p.range().least();
+            Map<MatchParameter, Object> v = new HashMap<>(Map.of(p, beyond));
+            if (p.name().startsWith("min-")) {
+                v.put(named("max-axis"), beyond); // the window's least axes are at most its greatest
             }
-            Map<MatchParameter, Object> v = Map.of(p, beyond);
             IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> {
                 MatchParameters.matchOptions(v);
                 MatchParameters.tripOptions(v);

@@ -40,16 +40,18 @@ class NumericOptionRangesCliTest {
     }
 
     /**
-     * Per numeric flag of the matching parameters, a value just out of its range (the parameters' own
-     * test, MatchParametersTest, checks that every numeric one has a range).
+     * Per numeric flag of the matching parameters, a value past the most of its range (the parameters'
+     * own test, MatchParametersTest, checks that every numeric one has a range; --tp-max-wait has no most
+     * short of Infinity, which means "until the vehicle moves").
      */
     private static final String[][] PARAMETERS = {
-        {"--min-distance", "1e308"}, {"--min-axis", "1e308"}, {"--max-axis", "1e308"}, {"--grow-if-empty", "31"},
+        {"--min-distance", "1e308", "--max-axis", "1e308"}, {"--min-axis", "1e308", "--max-axis", "1e308"},
+        {"--max-axis", "1e308"}, {"--grow-if-empty", "31"},
         {"--wd", "1e308"}, {"--eps-distance", "1e308"}, {"--eps-angle", "1e308"}, {"--tp-radius", "1e308"},
         {"--tp-sigma", "1e308"}, {"--tp-heading", "1e308"}, {"--tp-beta", "1e308"}, {"--tp-uturn", "1e308"},
         {"--tp-max-speed", "1e308"}, {"--tp-detour", "1e308"}, {"--tp-min-move", "1e308"},
         {"--tp-node-uturn", "1e308"}, {"--tp-back-step", "1e308"}, {"--tp-sparse-sigma", "1e308"},
-        {"--tp-sparse-gap", "1e308"}, {"--tp-turn-cost", "1e308"}, {"--tp-max-wait", "0"},
+        {"--tp-sparse-gap", "1e308"}, {"--tp-turn-cost", "1e308"},
         {"--max-map-bytes", "9223372036854775807"}, {"--max-map-nodes", "9223372036854775807"},
         {"--max-map-ways", "9223372036854775807"}, {"--max-map-relations", "9223372036854775807"},
         {"--max-map-strings", "9223372036854775807"}, {"--max-map-inflation", "2147483647"}};
@@ -59,22 +61,26 @@ class NumericOptionRangesCliTest {
         for (String c : List.of("match", "evaluate", "bench", "network")) {
             for (String[] p : PARAMETERS) {
                 if (!c.equals("network") || p[0].startsWith("--max-map-")) {
-                    out.add(Arguments.of(c, p[0], p[1]));
+                    out.add(Arguments.of(c, p[0], p[1], p.length > 2 ? p[2] + " " + p[3] : ""));
                 }
             }
         }
         for (String[] own : new String[][] {{"match", "--threads", "2147483647"}, {"match", "--threads", "0"},
                 {"bench", "--load-runs", "1001"}, {"bench", "--warmup", "100001"}, {"bench", "--passes", "0"},
                 {"bench", "--full-scan-points", "2"}, {"bench", "--matcher-heap", "100001"}}) {
-            out.add(Arguments.of((Object[]) own));
+            out.add(Arguments.of(own[0], own[1], own[2], ""));
         }
         return out.stream();
     }
 
-    @ParameterizedTest(name = "{0} {1} {2}")
+    @ParameterizedTest(name = "{0} {1} {2} {3}")
     @MethodSource("everyNumericParameterOfEveryCommand")
-    void aValueOutOfRangeIsABadCommandLineNamingTheFlagAndItsRange(String name, String flag, String value) {
+    void aValueOutOfRangeIsABadCommandLineNamingTheFlagAndItsRange(String name, String flag, String value,
+                                                                 String more) {
         List<String> args = new ArrayList<>(command(name));
+        if (!more.isEmpty()) {
+            args.addAll(List.of(more.split(" ")));
+        }
         args.addAll(List.of(flag, value, "--out", tmp.resolve("out").toString()).subList(0, name.equals("match") ? 4
                 : 2));
         CliRun run = CliRun.of(args.toArray(new String[0]));
