@@ -18,8 +18,9 @@ import picocli.CommandLine;
         description = "Real-time map matching of GPS trips onto OpenStreetMap roads with STP-IWC.",
         subcommands = {MatchCommand.class, EvaluateCommand.class, BenchCommand.class, NetworkCommand.class, ServeCommand.class,
                 CommandLine.HelpCommand.class},
-        footer = {"", "Exit codes: 0 done, 1 internal error, 2 bad command line, 3 bad input file, "
-                + "4 output not writable, 5 trip too short to match, 6 no point matched (outputs written)."})
+        footer = {"", "Exit codes: 0 done, 1 internal error, 2 bad command line, 3 bad input file (with "
+                + "--skip-bad-trips: the other trips' outputs written), 4 output not writable, 5 trip too short to "
+                + "match, 6 no point matched (outputs written)."})
 public final class Main implements Runnable {
 
     @CommandLine.Spec
