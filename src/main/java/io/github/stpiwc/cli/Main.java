@@ -7,6 +7,7 @@ import io.github.stpiwc.flags.Remedies;
 import io.github.stpiwc.flags.UsageErrors;
 import io.github.stpiwc.flags.VersionText;
 import io.github.stpiwc.gpx.OutputException;
+import io.github.stpiwc.matching.Strategy;
 import java.io.PrintWriter;
 import java.util.Arrays;
 import picocli.CommandLine.Command;
@@ -17,8 +18,9 @@ import picocli.CommandLine;
         description = "Real-time map matching of GPS trips onto OpenStreetMap roads with STP-IWC.",
         subcommands = {MatchCommand.class, EvaluateCommand.class, BenchCommand.class, NetworkCommand.class, ServeCommand.class,
                 CommandLine.HelpCommand.class},
-        footer = {"", "Exit codes: 0 done, 1 internal error, 2 bad command line, 3 bad input file, "
-                + "4 output not writable, 5 trip too short to match, 6 no point matched (outputs written)."})
+        footer = {"", "Exit codes: 0 done, 1 internal error, 2 bad command line, 3 bad input file (with "
+                + "--skip-bad-trips: the other trips' outputs written), 4 output not writable, 5 trip too short to "
+                + "match, 6 no point matched (outputs written)."})
 public final class Main implements Runnable {
 
     @CommandLine.Spec
@@ -54,7 +56,8 @@ public final class Main implements Runnable {
         cli.setCaseInsensitiveEnumValuesAllowed(true);
         cli.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
             PrintWriter w = commandLine.getErr();
-            w.println("stp-iwc: " + oneLine(e));
+            // a file's name or a value quoted from it never breaks the line nor forges another
+            w.println("stp-iwc: " + InputException.printable(oneLine(e)));
             if (exitCodeOf(e) == ExitCodes.INTERNAL && debug) {
                 e.printStackTrace(w);
             }
@@ -64,7 +67,10 @@ public final class Main implements Runnable {
         cli.setParameterExceptionHandler((e, args1) -> {
             CommandLine c = e.getCommandLine();
             c.getErr().println(UsageErrors.told("stp-iwc", e));
-            c.getErr().println("Try '" + c.getCommandSpec().qualifiedName() + " --help' for the options and their units.");
+            if (!(e instanceof OutputPaths.OutputIsInput)) {
+                c.getErr().println("Try '" + c.getCommandSpec().qualifiedName() + " --help' for the options and their "
+                        + "units.");
+            }
             c.getErr().flush();
             return ExitCodes.USAGE;
         });
@@ -98,6 +104,10 @@ public final class Main implements Runnable {
     private static String oneLine(Exception e) {
         if (e instanceof InputException ie) {
             return ie.messageWithRemedy(Remedies.inFlags(ie.remedy()));
+        }
+        if (e instanceof TripTooShortException t && !t.wouldMatch().isEmpty()) {
+            return t.getMessage() + " (--variant " + String.join(",", t.wouldMatch().stream().map(Strategy::code)
+                    .toList()) + ")";
         }
         if (e instanceof OutputException || e instanceof TripTooShortException) {
             return String.valueOf(e.getMessage()).replace('\n', ' ');
