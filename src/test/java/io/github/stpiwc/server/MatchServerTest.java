@@ -98,9 +98,11 @@ class MatchServerTest {
     @Test
     void pastTheQueueARequestIs503TooBusyWithRetryAfter() throws Exception {
         CountDownLatch release = new CountDownLatch(1);
+        CountDownLatch started = new CountDownLatch(1);
         Endpoint slow = new Endpoint("slow", Set.of("GET"), Pattern.compile("/slow"), c -> {
+            started.countDown();
             try {
-                release.await();
+                release.await(60, java.util.concurrent.TimeUnit.SECONDS);
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
@@ -108,27 +110,25 @@ class MatchServerTest {
         });
         try (MatchServer s = MatchServer.start(context(ServeOptions.defaults().withWorkers(1, 1)), List.of(slow))) {
             List<CompletableFuture<HttpResponse<String>>> held = new ArrayList<>();
-            for (int i = 0; i < 2; i++) {
-                held.add(HTTP.sendAsync(HttpRequest.newBuilder(s.uri().resolve("/slow")).build(),
-                        HttpResponse.BodyHandlers.ofString()));
-            }
-            HttpResponse<String> busy = null;
-            for (int i = 0; i < 50 && busy == null; i++) {
-                HttpResponse<String> r = get(s, "/slow");
-                if (r.statusCode() == 503) {
-                    busy = r;
-                } else {
-                    Thread.sleep(50);
+            try {
+                held.add(sendAsync(s, "/slow"));
+                assertTrue(started.await(30, java.util.concurrent.TimeUnit.SECONDS), "the one thread took the first");
+                held.add(sendAsync(s, "/slow"));
+                for (int i = 0; i < 300 && !get(s, "/metrics").body().contains("stpiwc_requests_waiting 1"); i++) {
+                    Thread.sleep(20);
                 }
+                HttpResponse<String> busy = get(s, "/slow");
+                assertEquals(503, busy.statusCode(), "a third request past one thread and a queue of one is refused");
+                assertTrue(busy.body().contains("\"code\":\"TooBusy\""), busy.body());
+                assertEquals("1", busy.headers().firstValue("Retry-After").orElse(""));
+                assertEquals(200, get(s, "/health").statusCode(), "health is answered whatever the queue");
+            } finally {
+                release.countDown();
             }
-            release.countDown();
-            assertTrue(busy != null, "a third request past one thread and a queue of one is refused");
-            assertTrue(busy.body().contains("\"code\":\"TooBusy\""), busy.body());
-            assertEquals("1", busy.headers().firstValue("Retry-After").orElse(""));
             for (CompletableFuture<HttpResponse<String>> f : held) {
-                assertEquals(200, f.get().statusCode(), "the requests taken are answered");
+                assertEquals(200, f.get(60, java.util.concurrent.TimeUnit.SECONDS).statusCode(),
+                        "the requests taken are answered");
             }
-            assertEquals(200, get(s, "/health").statusCode(), "health is answered whatever the queue");
         }
     }
 
@@ -213,12 +213,17 @@ class MatchServerTest {
     }
 
     private static HttpResponse<String> get(MatchServer s, String path) throws Exception {
-        return HTTP.send(HttpRequest.newBuilder(URI.create(s.uri() + path.substring(1))).build(),
-                HttpResponse.BodyHandlers.ofString());
+        return HTTP.send(HttpRequest.newBuilder(URI.create(s.uri() + path.substring(1))).timeout(Duration.ofSeconds(60))
+                .build(), HttpResponse.BodyHandlers.ofString());
+    }
+
+    private static CompletableFuture<HttpResponse<String>> sendAsync(MatchServer s, String path) {
+        return HTTP.sendAsync(HttpRequest.newBuilder(URI.create(s.uri() + path.substring(1)))
+                .timeout(Duration.ofSeconds(60)).build(), HttpResponse.BodyHandlers.ofString());
     }
 
     private static HttpResponse<String> post(MatchServer s, String path, String body) throws Exception {
-        return HTTP.send(HttpRequest.newBuilder(URI.create(s.uri() + path.substring(1)))
+        return HTTP.send(HttpRequest.newBuilder(URI.create(s.uri() + path.substring(1))).timeout(Duration.ofSeconds(60))
                 .POST(HttpRequest.BodyPublishers.ofString(body)).build(), HttpResponse.BodyHandlers.ofString());
     }
 
