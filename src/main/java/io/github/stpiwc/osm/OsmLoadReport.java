@@ -16,10 +16,12 @@ package io.github.stpiwc.osm;
  *                           included (the others name two known nodes that are never consecutive,
  *                           or one node repeated)
  * @param unknownBlocks      PBF blocks of a type the reader does not know, skipped (0 for XML)
+ * @param tagValuesCut       values of the tags the reader looks at that were longer than OSM's 255
+ *                           characters, cut there (a value is counted each time it is read)
  */
 public record OsmLoadReport(long nodesSeen, long waysSeen, long waysKept, long waysCut, long waysWithoutNodes,
                             int roadNodes, int segments, long bytesRead, long waysWithoutSegment,
-                            long unknownBlocks) {
+                            long unknownBlocks, long tagValuesCut) {
 
     /** A report where every way without a segment lacked known nodes, and no block was skipped. */
     public OsmLoadReport(long nodesSeen, long waysSeen, long waysKept, long waysCut, long waysWithoutNodes,
@@ -28,10 +30,17 @@ public record OsmLoadReport(long nodesSeen, long waysSeen, long waysKept, long w
                 waysWithoutNodes, 0);
     }
 
+    /** A report where no tag value was cut. */
+    public OsmLoadReport(long nodesSeen, long waysSeen, long waysKept, long waysCut, long waysWithoutNodes,
+                         int roadNodes, int segments, long bytesRead, long waysWithoutSegment, long unknownBlocks) {
+        this(nodesSeen, waysSeen, waysKept, waysCut, waysWithoutNodes, roadNodes, segments, bytesRead,
+                waysWithoutSegment, unknownBlocks, 0);
+    }
+
     /**
-     * What the map line adds about ways without a segment for other reasons and skipped blocks:
-     * empty when there are none, else {@code ", 1 more without a segment (...); 2 blocks of unknown
-     * type skipped"}.
+     * What the map line adds about ways without a segment for other reasons, skipped blocks and
+     * tag values cut: empty when there are none, else {@code ", 1 more without a segment (...); 2
+     * blocks of unknown type skipped; 1 tag value cut to OSM's 255 characters"}.
      */
     public String dropped() {
         StringBuilder sb = new StringBuilder();
@@ -43,6 +52,10 @@ public record OsmLoadReport(long nodesSeen, long waysSeen, long waysKept, long w
         if (unknownBlocks > 0) {
             sb.append("; ").append(unknownBlocks).append(unknownBlocks == 1 ? " block" : " blocks")
                     .append(" of unknown type skipped");
+        }
+        if (tagValuesCut > 0) {
+            sb.append("; ").append(tagValuesCut).append(tagValuesCut == 1 ? " tag value" : " tag values")
+                    .append(" cut to OSM's ").append(TagValues.MAX_CHARS).append(" characters");
         }
         return sb.toString();
     }

@@ -211,11 +211,12 @@ public final class OsmReader {
      *                        none, or the profile (the map may hold only roads of another profile)
      */
     static LoadedNetwork finish(Path file, RoadProfile profile, RoadNetworkBuilder builder, long nodeCount,
-                                long waysSeen, long waysKept, long bytes, long unknownBlocks) {
+                                long waysSeen, long waysKept, long bytes, long unknownBlocks, long tagValuesCut) {
         RoadNetwork network = builder.build(profile.cliName());
         long empty = builder.waysWithoutNodes();
         OsmLoadReport report = new OsmLoadReport(nodeCount, waysSeen, waysKept, builder.waysCut(), empty,
-                builder.nodeCount(), builder.segmentCount(), bytes, builder.waysWithoutSegment(), unknownBlocks);
+                builder.nodeCount(), builder.segmentCount(), bytes, builder.waysWithoutSegment(), unknownBlocks,
+                tagValuesCut);
         if (builder.segmentCount() == 0) {
             String problem = "no road segment for profile '" + profile.cliName() + "': " + waysSeen
                     + " ways seen, " + waysKept + " kept by the profile, " + empty

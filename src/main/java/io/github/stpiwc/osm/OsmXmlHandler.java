@@ -182,6 +182,7 @@ final class OsmXmlHandler extends DefaultHandler {
     }
 
     LoadedNetwork build(long bytes) {
-        return OsmReader.finish(file, profile, builder, nodeCount, waysSeen, waysKept, bytes, 0);
+        return OsmReader.finish(file, profile, builder, nodeCount, waysSeen, waysKept, bytes, 0,
+                tags.valuesCut() + relationTags.valuesCut());
     }
 }

@@ -42,6 +42,8 @@ final class PbfBlock {
     /** The car turn restrictions of the block's relations, and those not expressible. */
     private final List<TurnRestriction> restrictions = new ArrayList<>(0);
     private int restrictionsNotApplied;
+    /** Tag values of the block cut to OSM's limit ({@link TagValues}). */
+    private long tagValuesCut;
 
     private void node(long id, double latDeg, double lonDeg) {
         if (nodes == nodeIds.length) {
@@ -120,6 +122,11 @@ final class PbfBlock {
     /** Ways in the block that the profile keeps. */
     int waysKept() {
         return ways;
+    }
+
+    /** Values of the tags read in the block that were cut to OSM's 255 characters. */
+    long tagValuesCut() {
+        return tagValuesCut;
     }
 
     /** Feeds the block to the builder: its nodes, kept ways and turn restrictions, in block order. */
@@ -241,6 +248,7 @@ final class PbfBlock {
                 }
             }
         }
+        out.tagValuesCut += tags.valuesCut();
         return out;
     }
 
@@ -264,6 +272,7 @@ final class PbfBlock {
                 tags.set(table[k], table[v]);
             }
         }
+        out.tagValuesCut += tags.valuesCut();
         Boolean only = tags.onlyForCars();
         if (only == null) {
             return;

@@ -67,7 +67,7 @@ final class PbfReader {
             return t;
         });
         RoadNetworkBuilder builder = new RoadNetworkBuilder();
-        long[] counts = new long[3]; // nodes seen, ways seen, ways kept
+        long[] counts = new long[4]; // nodes seen, ways seen, ways kept, tag values cut
         PbfBudget budget = new PbfBudget(file, budgets);
         ArrayDeque<Future<PbfBlock>> pending = new ArrayDeque<>();
         long dataBlocks = 0;
@@ -117,7 +117,7 @@ final class PbfReader {
             pool.shutdownNow();
         }
         return OsmReader.finish(file, profile, builder, counts[0], counts[1], counts[2], bytes.getAsLong(),
-                unknownBlocks);
+                unknownBlocks, counts[3]);
     }
 
     /** Refuses a file whose header block requires a feature this reader does not know. */
@@ -157,5 +157,6 @@ final class PbfReader {
         counts[0] += b.nodes();
         counts[1] += b.waysSeen();
         counts[2] += b.waysKept();
+        counts[3] += b.tagValuesCut();
     }
 }

@@ -14,6 +14,7 @@ final class RestrictionTags {
     private String restriction;
     private String motorcar;
     private String except;
+    private long cut;
 
     void clear() {
         type = null;
@@ -22,8 +23,15 @@ final class RestrictionTags {
         except = null;
     }
 
-    /** Takes a tag of the relation; keys other than the four above are ignored. */
-    void set(String key, String value) {
+    /**
+     * Takes a tag of the relation, its value cut to OSM's {@value TagValues#MAX_CHARS} characters
+     * (and counted, see {@link #valuesCut()}); keys other than the four above are ignored.
+     */
+    void set(String key, String raw) {
+        String value = TagValues.bounded(raw);
+        if (value != raw) {
+            cut++;
+        }
         switch (key) {
             case "type" -> type = value;
             case "restriction" -> restriction = value;
@@ -32,6 +40,11 @@ final class RestrictionTags {
             default -> {
             }
         }
+    }
+
+    /** The values {@link #set} has cut to {@value TagValues#MAX_CHARS} characters, every relation so far. */
+    long valuesCut() {
+        return cut;
     }
 
     /** Whether the key is one this class reads (so that other values need not be read). */

@@ -5,7 +5,8 @@ import java.util.Arrays;
 /**
  * The values of the way tags a {@link RoadProfile} reads, one slot per key, reused from way to
  * way by a reader (so that a way costs no allocation): {@link #slot(String)} says whether a key is
- * one of them, and every other key is skipped without reading its value.
+ * one of them, and every other key is skipped without reading its value. A value is kept to OSM's
+ * limit of {@value TagValues#MAX_CHARS} characters, and the values cut are counted.
  */
 final class WayTags {
 
@@ -30,6 +31,7 @@ final class WayTags {
     private static final int SLOTS = 18;
 
     private final String[] values = new String[SLOTS];
+    private long cut;
 
     /** The slot of a key the profiles read, or -1 for any other key. */
     static int slot(String key) {
@@ -61,11 +63,23 @@ final class WayTags {
         Arrays.fill(values, null);
     }
 
-    /** Sets the value of a slot; a null value (a tag without one) keeps what was there. */
+    /**
+     * Sets the value of a slot, cut to OSM's {@value TagValues#MAX_CHARS} characters (and counted,
+     * see {@link #valuesCut()}); a null value (a tag without one) keeps what was there.
+     */
     void set(int slot, String value) {
         if (value != null) {
-            values[slot] = value;
+            String kept = TagValues.bounded(value);
+            if (kept != value) {
+                cut++;
+            }
+            values[slot] = kept;
         }
+    }
+
+    /** The values {@link #set} has cut to {@value TagValues#MAX_CHARS} characters, every way so far. */
+    long valuesCut() {
+        return cut;
     }
 
     /** The value of a slot, null when the way has no such tag. */
