@@ -16,6 +16,10 @@ import java.util.Map;
  * JGraphT graph ({@link RoadNetwork#graph()} builds it when asked), so that loading a region needs
  * little more heap than the network it leaves. Each combination of a way's tags is held once, in a
  * {@link WayTags} its segments share. One builder is fed from one thread.
+ *
+ * <p>A node id given twice is read once when both copies have the same coordinates, and refused
+ * ({@link DuplicateNodeException}) when they do not; a way id given twice keeps its first copy,
+ * the later ones dropped. Both are counted ({@link #duplicateNodes()}, {@link #duplicateWays()}).
  */
 public final class RoadNetworkBuilder {
 
@@ -31,8 +35,20 @@ public final class RoadNetworkBuilder {
     private long waysCut;
     private long waysWithoutSegment;
     private long waysWithoutNodes;
+    private long duplicateNodes;
+    /** Way ids: the last one added while they come in ascending order, then the set of all of them. */
+    private boolean anyWay;
+    private long lastWayId;
+    private LongSet wayIds;
+    /** The ids of the ways added that gave no segment (no edge holds them), for {@link #wayIds}. */
+    private long[] waysWithoutSegmentIds = new long[16];
+    private long duplicateWays;
 
-    /** Declares a node that ways may reference. */
+    /**
+     * Declares a node that ways may reference.
+     *
+     * @throws DuplicateNodeException when the node before has the same id and other coordinates
+     */
     public RoadNetworkBuilder node(long osmId, double latDeg, double lonDeg) {
         coordinates.add(osmId, latDeg, lonDeg);
         return this;
@@ -58,6 +74,10 @@ public final class RoadNetworkBuilder {
      */
     public RoadNetworkBuilder way(long wayId, String highway, String name, Oneway oneway, long[] refs, int refCount,
                                   long line, long column) {
+        if (!firstCopy(wayId)) {
+            duplicateWays++;
+            return this;
+        }
         if (slots.length < refCount) {
             slots = new int[Math.max(refCount, 2 * slots.length)];
         }
@@ -72,6 +92,35 @@ public final class RoadNetworkBuilder {
         }
         addWay(wayId, highway, name, oneway, refs, refCount, line, column);
         return this;
+    }
+
+    /**
+     * Whether a way id is new: compared with the last one while ids come in ascending order (as OSM
+     * files list them), else looked up in the set of every id added, made when the order breaks.
+     */
+    private boolean firstCopy(long wayId) {
+        if (wayIds == null) {
+            if (!anyWay || wayId > lastWayId) {
+                anyWay = true;
+                lastWayId = wayId;
+                return true;
+            }
+            if (wayId == lastWayId) {
+                return false;
+            }
+            wayIds = new LongSet();
+            for (int i = 0; i < edges.size(); i++) {
+                wayIds.add(edges.get(i).wayId());
+            }
+            for (DeferredWay w : deferred) {
+                wayIds.add(w.origin.wayId());
+            }
+            for (int i = 0; i < waysWithoutSegment; i++) {
+                wayIds.add(waysWithoutSegmentIds[i]);
+            }
+            waysWithoutSegmentIds = null;
+        }
+        return wayIds.add(wayId);
     }
 
     /**
@@ -125,6 +174,12 @@ public final class RoadNetworkBuilder {
             waysCut++;
         }
         if (edges.size() == before) {
+            if (waysWithoutSegmentIds != null) {
+                if (waysWithoutSegment == waysWithoutSegmentIds.length) {
+                    waysWithoutSegmentIds = Arrays.copyOf(waysWithoutSegmentIds, 2 * waysWithoutSegmentIds.length);
+                }
+                waysWithoutSegmentIds[(int) waysWithoutSegment] = wayId;
+            }
             waysWithoutSegment++;
             if (!twoKnownNodes(refs, refCount)) {
                 waysWithoutNodes++;
@@ -183,6 +238,20 @@ public final class RoadNetworkBuilder {
         return waysWithoutSegment;
     }
 
+    /**
+     * Node ids given more than once at the same coordinates, each extra copy counted (final once
+     * {@link #build} has run; the copies of a node not yet next to each other in id order are found
+     * when the nodes are first looked up).
+     */
+    public long duplicateNodes() {
+        return coordinates == null ? duplicateNodes : coordinates.duplicates();
+    }
+
+    /** Way ids given more than once, each later copy counted: those copies are dropped, the first kept. */
+    public long duplicateWays() {
+        return duplicateWays;
+    }
+
     /** Segments so far. */
     public int segmentCount() {
         return edges.size();
@@ -213,7 +282,11 @@ public final class RoadNetworkBuilder {
         return restrictions.size();
     }
 
-    /** The network of the ways added, with its spatial index built. */
+    /**
+     * The network of the ways added, with its spatial index built.
+     *
+     * @throws DuplicateNodeException when a node id was given twice with other coordinates
+     */
     public RoadNetwork build(String profile) {
         RoadNetwork network = buildNetwork(profile);
         network.restrictTurns(TurnRestrictions.resolve(restrictions, restrictionsNotApplied, network.nodes(),
@@ -236,8 +309,13 @@ public final class RoadNetworkBuilder {
             addWay(w.origin.wayId(), w.highway, w.name, w.oneway, w.refs, n, w.origin.line(), w.origin.column());
         }
         deferred.clear();
+        // nodes added after the last look-up, out of id order, may repeat an id
+        coordinates.checkDuplicates();
         // the ids are no longer needed: let the grid be built in the heap they held
+        duplicateNodes = coordinates.duplicates();
         coordinates = null;
+        wayIds = null;
+        waysWithoutSegmentIds = null;
         tags.clear();
         List<RoadNode> vertices = nodes.drain(new RoadNode[0]);
         List<RoadEdge> segments = edges.drain(new RoadEdge[0]);

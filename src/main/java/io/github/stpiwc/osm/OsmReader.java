@@ -1,6 +1,7 @@
 package io.github.stpiwc.osm;
 
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.network.DuplicateNodeException;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNetworkBuilder;
 import io.github.stpiwc.xml.SecureXml;
@@ -205,6 +206,14 @@ public final class OsmReader {
     }
 
     /**
+     * The refusal of a map that gives a node twice with other coordinates, at the line and column
+     * of the later copy where known (0 when the copies were found apart, sorting the nodes).
+     */
+    static InputException duplicate(Path file, long line, long column, DuplicateNodeException e) {
+        return new InputException(file, line, column, e.getMessage());
+    }
+
+    /**
      * The network a reader fed to a builder, with its load report.
      *
      * @throws InputException when the network has no segment: names the first kept way that gave
@@ -212,11 +221,16 @@ public final class OsmReader {
      */
     static LoadedNetwork finish(Path file, RoadProfile profile, RoadNetworkBuilder builder, long nodeCount,
                                 long waysSeen, long waysKept, long bytes, long unknownBlocks, long tagValuesCut) {
-        RoadNetwork network = builder.build(profile.cliName());
+        RoadNetwork network;
+        try {
+            network = builder.build(profile.cliName());
+        } catch (DuplicateNodeException e) {
+            throw duplicate(file, 0, 0, e);
+        }
         long empty = builder.waysWithoutNodes();
         OsmLoadReport report = new OsmLoadReport(nodeCount, waysSeen, waysKept, builder.waysCut(), empty,
                 builder.nodeCount(), builder.segmentCount(), bytes, builder.waysWithoutSegment(), unknownBlocks,
-                tagValuesCut);
+                tagValuesCut, builder.duplicateNodes(), builder.duplicateWays());
         if (builder.segmentCount() == 0) {
             String problem = "no road segment for profile '" + profile.cliName() + "': " + waysSeen
                     + " ways seen, " + waysKept + " kept by the profile, " + empty

@@ -2,6 +2,7 @@ package io.github.stpiwc.osm;
 
 import ch.randelshofer.fastdoubleparser.JavaDoubleParser;
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.network.DuplicateNodeException;
 import io.github.stpiwc.network.Oneway;
 import io.github.stpiwc.network.RoadNetworkBuilder;
 import java.nio.file.Path;
@@ -102,7 +103,13 @@ final class OsmXmlHandler extends DefaultHandler {
                 long id = parseId(a, "node");
                 double la = parseCoordinate(a, "lat", 90);
                 double lo = parseCoordinate(a, "lon", 180);
-                builder.node(id, la, lo);
+                try {
+                    builder.node(id, la, lo);
+                } catch (DuplicateNodeException e) {
+                    InputException refusal = OsmReader.duplicate(file, locator.getLineNumber(),
+                            locator.getColumnNumber(), e);
+                    throw new SAXParseException(refusal.problem(), locator, refusal);
+                }
                 nodeCount++;
             }
             case "way" -> {
@@ -175,8 +182,13 @@ final class OsmXmlHandler extends DefaultHandler {
             if (oneway != null) {
                 waysKept++;
                 String name = tags.get(WayTags.NAME);
-                builder.way(wayId, tags.get(WayTags.HIGHWAY), name == null ? "" : name, oneway, refs, refCount,
-                        wayLine, wayColumn);
+                try {
+                    builder.way(wayId, tags.get(WayTags.HIGHWAY), name == null ? "" : name, oneway, refs, refCount,
+                            wayLine, wayColumn);
+                } catch (DuplicateNodeException e) {
+                    // found sorting the nodes for this way: the copies are apart, the way is not at fault
+                    throw OsmReader.duplicate(file, 0, 0, e);
+                }
             }
         }
     }

@@ -3,6 +3,7 @@ package io.github.stpiwc.osm;
 import com.google.protobuf.InvalidProtocolBufferException;
 import crosby.binary.Osmformat;
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.network.DuplicateNodeException;
 import io.github.stpiwc.network.RoadNetworkBuilder;
 import java.io.IOException;
 import java.io.InputStream;
@@ -153,7 +154,11 @@ final class PbfReader {
             throw new IllegalStateException("cannot decode " + file + ": " + e.getCause(), e.getCause());
         }
         budget.decoded(b);
-        b.feedTo(builder);
+        try {
+            b.feedTo(builder);
+        } catch (DuplicateNodeException e) {
+            throw OsmReader.duplicate(file, 0, 0, e);
+        }
         counts[0] += b.nodes();
         counts[1] += b.waysSeen();
         counts[2] += b.waysKept();

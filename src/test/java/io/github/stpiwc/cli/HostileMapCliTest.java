@@ -3,6 +3,7 @@ package io.github.stpiwc.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.stpiwc.Fixtures;
 import io.github.stpiwc.osm.HostileOsm;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -40,5 +41,19 @@ class HostileMapCliTest {
         assertEquals(ExitCodes.OK, network.exitCode(), network.err());
         assertTrue(network.out().lines().findFirst().orElseThrow()
                 .endsWith("; 1 tag value cut to OSM's 255 characters)"), excerpt(network.out()));
+    }
+
+    @Test
+    void aNodeGivenTwiceWithOtherCoordinatesIsBadInputInOneLineAndIdenticalCopiesAreCounted() {
+        Path conflicting = Fixtures.osm("duplicate_node_other_coordinates.osm");
+        CliRun.of("network", "--osm", conflicting.toString()).assertFailed(ExitCodes.BAD_INPUT, conflicting, "",
+                "node 2 is given twice with other coordinates, at 41.714339, 12.574911 and at 42.714339, 12.574911");
+        CliRun same = CliRun.of("network", "--osm", Fixtures.osm("duplicate_node_same_coordinates.osm").toString());
+        assertEquals(ExitCodes.OK, same.exitCode(), same.err());
+        assertTrue(same.out().lines().findFirst().orElseThrow()
+                .endsWith("; 2 duplicate node ids (same coordinates, read once))"), same.out());
+        CliRun ways = CliRun.of("network", "--osm", Fixtures.osm("duplicate_way.osm").toString());
+        assertTrue(ways.out().lines().findFirst().orElseThrow()
+                .endsWith("; 2 duplicate way ids (the first copy kept))"), ways.out());
     }
 }
