@@ -40,7 +40,9 @@ public final class InputException extends RuntimeException {
         /** Raising the map's budget of strings ({@code LoadOptions.maxStrings}). */
         MAP_STRINGS(" (or raise the budget: LoadOptions.withMaxStrings)"),
         /** Raising how far a map's block may inflate ({@code LoadOptions.maxInflation}). */
-        MAP_INFLATION(" (or raise the bound: LoadOptions.withMaxInflation)");
+        MAP_INFLATION(" (or raise the bound: LoadOptions.withMaxInflation)"),
+        /** Raising the map's budget of bytes for one string ({@code LoadOptions.maxStringBytes}). */
+        MAP_STRING_BYTES(" (or raise the budget: LoadOptions.withMaxStringBytes)");
 
         private final String words;
 

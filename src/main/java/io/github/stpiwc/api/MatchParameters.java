@@ -143,16 +143,19 @@ public final class MatchParameters {
                     + "how many) instead of stopping at the first"),
             new MatchParameter("zone", "ZONE", Group.TRIP, null, "Time zone of trip timestamps that carry no offset, "
                     + "such as the MATLAB export's", "", "zone", ZONE),
-            shown("max-map-bytes", "BYTES", Group.MAP, "bytes", "maxBytes", "A PBF map's budget of uncompressed "
-                    + "bytes, all blocks together: past it the map is refused at once (the default holds a large "
-                    + "country extract)"),
-            shown("max-map-nodes", "N", Group.MAP, null, "maxNodes", "A PBF map's budget of nodes"),
-            shown("max-map-ways", "N", Group.MAP, null, "maxWays", "A PBF map's budget of ways"),
-            shown("max-map-relations", "N", Group.MAP, null, "maxRelations", "A PBF map's budget of relations"),
-            shown("max-map-strings", "N", Group.MAP, null, "maxStrings", "A PBF map's budget of strings, all "
-                    + "string tables together"),
+            shown("max-map-bytes", "BYTES", Group.MAP, "bytes", "maxBytes", "A map's budget of uncompressed "
+                    + "bytes, all PBF blocks together or the XML as inflated: past it the map is refused at once "
+                    + "(the default holds a large country extract)"),
+            shown("max-map-nodes", "N", Group.MAP, null, "maxNodes", "A map's budget of nodes"),
+            shown("max-map-ways", "N", Group.MAP, null, "maxWays", "A map's budget of ways"),
+            shown("max-map-relations", "N", Group.MAP, null, "maxRelations", "A map's budget of relations"),
+            shown("max-map-strings", "N", Group.MAP, null, "maxStrings", "A map's budget of strings: all PBF "
+                    + "string tables together, or the XML's tag keys and values"),
             shown("max-map-inflation", "K", Group.MAP, "1", "maxInflation", "How many times its compressed size a "
-                    + "PBF block over 1 MiB may inflate to (real maps: about 2)"));
+                    + "PBF block over 1 MiB may inflate to (real maps: about 2)"),
+            shown("max-map-string-bytes", "BYTES", Group.MAP, "bytes", "maxStringBytes", "A map's budget of bytes "
+                    + "for one string: a PBF string-table entry, or an XML tag with its attributes (OSM allows 255 "
+                    + "characters a value)"));
 
     private MatchParameters() {
     }

@@ -21,6 +21,7 @@ public final class Remedies {
             case MAP_RELATIONS -> " (or raise it with --max-map-relations)";
             case MAP_STRINGS -> " (or raise it with --max-map-strings)";
             case MAP_INFLATION -> " (or raise it with --max-map-inflation)";
+            case MAP_STRING_BYTES -> " (or raise it with --max-map-string-bytes)";
         };
     }
 }

@@ -6,14 +6,13 @@ import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.network.RoadNetworkBuilder;
 import io.github.stpiwc.xml.SecureXml;
 import java.io.BufferedInputStream;
-import java.io.EOFException;
 import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.util.zip.GZIPInputStream;
 import org.xml.sax.SAXException;
 import org.xml.sax.SAXParseException;
 
@@ -24,6 +23,10 @@ import org.xml.sax.SAXParseException;
  * {@link RoadProfile} keeps becomes segments as soon as it is read, while a second thread fills
  * the graph (see {@link RoadNetworkBuilder}). The parser is {@link SecureXml}'s: it refuses
  * any DOCTYPE, so external entities (XXE) are never resolved and entity expansion cannot explode.
+ * XML and gzip are read within the budgets of {@link LoadOptions} as PBF is: the bytes inflated and
+ * the bytes of one tag as the parser reads them ({@link XmlGuard}), the elements as they come
+ * ({@link OsmXmlHandler}); gzip members are read by {@link GzipMembers}, which refuses bytes after
+ * the last member, and gzip of gzip or of PBF is refused saying so.
  */
 public final class OsmReader {
 
@@ -35,7 +38,7 @@ public final class OsmReader {
         this(profile, LoadOptions.defaults());
     }
 
-    /** A reader whose PBF decoding keeps to the budgets given. */
+    /** A reader that keeps to the budgets given, in PBF and XML alike. */
     public OsmReader(RoadProfile profile, LoadOptions budgets) {
         this.profile = profile;
         this.budgets = java.util.Objects.requireNonNull(budgets, "budgets");
@@ -80,7 +83,7 @@ public final class OsmReader {
     }
 
     private LoadedNetwork load(InputStream source, Path file) {
-        OsmXmlHandler handler = new OsmXmlHandler(file, profile);
+        OsmXmlHandler handler = new OsmXmlHandler(file, profile, budgets);
         boolean gzip = false;
         ByteCounter counted = new ByteCounter(source);
         try {
@@ -97,21 +100,53 @@ public final class OsmReader {
                 return new PbfReader(profile, budgets, file).read(raw, () -> counted.count);
             }
             gzip = isGzip(file, raw);
-            InputStream in = gzip ? new BufferedInputStream(new TruncationAware(new GZIPInputStream(raw, 1 << 16)),
-                    1 << 16) : raw;
-            SecureXml.newParser().parse(in, handler);
+            InputStream in = raw;
+            if (gzip) {
+                in = new BufferedInputStream(new GzipMembers(raw), 1 << 16);
+                refuseCompressedContent(file, in);
+            }
+            XmlGuard xml = new XmlGuard(in, budgets);
+            SecureXml.newParser().parse(xml, handler);
+            // the rest of the stream, which the parser need not read: a gzip trailer and what follows it
+            xml.transferTo(OutputStream.nullOutputStream());
         } catch (SAXParseException e) {
             if (e.getException() instanceof InputException ie) {
                 throw ie;
             }
+            if (e.getException() instanceof MapRefusal r) {
+                throw r.refusal(file);
+            }
             throw new InputException(file, e.getLineNumber(), e.getColumnNumber(), SecureXml.describe(e.getMessage()), e);
         } catch (SAXException e) {
+            if (e.getException() instanceof MapRefusal r) {
+                throw r.refusal(file);
+            }
             throw new InputException(file, 0, 0, "not OSM XML: " + e.getMessage(), e);
+        } catch (MapRefusal e) {
+            throw e.refusal(file);
         } catch (IOException e) {
             throw new InputException(file, handler.line(), 0, (gzip ? "corrupt or truncated gzip data: "
                     : "cannot read: ") + e.getMessage(), e);
         }
         return handler.build(counted.count);
+    }
+
+    /**
+     * Refuses gzip whose content is gzip again, or PBF, rather than read it as XML (which would
+     * call it "not UTF-8 text"): each said in words with the fix.
+     */
+    private static void refuseCompressedContent(Path file, InputStream inflated) throws IOException {
+        inflated.mark(PbfFraming.SIGNATURE_BYTES);
+        byte[] head = inflated.readNBytes(PbfFraming.SIGNATURE_BYTES);
+        inflated.reset();
+        if (head.length >= 2 && (head[0] & 0xff) == 0x1f && (head[1] & 0xff) == 0x8b) {
+            throw new InputException(file, 0, 0, "gzip-compressed twice: what it inflates to is gzip again (decompress "
+                    + "it once: gunzip -c " + file.getFileName() + " > map.osm.gz)");
+        }
+        if (PbfFraming.isPbf(head)) {
+            throw new InputException(file, 0, 0, "a gzip-compressed PBF file: PBF blocks are compressed already "
+                    + "(decompress it: gunzip -c " + file.getFileName() + " > map.osm.pbf)");
+        }
     }
 
     /**
@@ -160,34 +195,6 @@ public final class OsmReader {
             long k = super.skip(n);
             count += Math.max(0, k);
             return k;
-        }
-    }
-
-    /**
-     * A gzip stream whose early end is an error the XML parser passes on: its {@link EOFException}
-     * would otherwise read as the XML ending early, hiding that the compressed file is cut.
-     */
-    private static final class TruncationAware extends FilterInputStream {
-        TruncationAware(InputStream in) {
-            super(in);
-        }
-
-        @Override
-        public int read() throws IOException {
-            try {
-                return super.read();
-            } catch (EOFException e) {
-                throw new IOException("the compressed data ends early (the file is cut short)", e);
-            }
-        }
-
-        @Override
-        public int read(byte[] b, int off, int len) throws IOException {
-            try {
-                return super.read(b, off, len);
-            } catch (EOFException e) {
-                throw new IOException("the compressed data ends early (the file is cut short)", e);
-            }
         }
     }
 

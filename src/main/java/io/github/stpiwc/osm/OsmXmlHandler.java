@@ -18,12 +18,15 @@ import org.xml.sax.helpers.DefaultHandler;
  * {@code <node>}'s coordinates, each {@code <way>} the {@link RoadProfile} keeps (its node
  * references, highway class, name and oneway), each turn-restriction {@code <relation>}. A bad
  * value stops the parse with an {@link InputException} naming the line and column it is at
- * (wrapped in a {@link SAXParseException}, which {@link OsmReader} unwraps). One per document.
+ * (wrapped in a {@link SAXParseException}, which {@link OsmReader} unwraps), and so does an element
+ * that brings the nodes, ways, relations or tag strings past their budget ({@link LoadOptions}).
+ * One per document.
  */
 final class OsmXmlHandler extends DefaultHandler {
 
     private final Path file;
     private final RoadProfile profile;
+    private final LoadOptions budgets;
     private Locator locator;
 
     private final RoadNetworkBuilder builder = new RoadNetworkBuilder();
@@ -31,6 +34,8 @@ final class OsmXmlHandler extends DefaultHandler {
 
     private long waysSeen;
     private long waysKept;
+    private long relationsSeen;
+    private long strings;
     private long wayLine;
     private long wayColumn;
 
@@ -44,9 +49,10 @@ final class OsmXmlHandler extends DefaultHandler {
     private final RestrictionTags relationTags = new RestrictionTags();
     private final RestrictionMembers members = new RestrictionMembers();
 
-    OsmXmlHandler(Path file, RoadProfile profile) {
+    OsmXmlHandler(Path file, RoadProfile profile, LoadOptions budgets) {
         this.file = file;
         this.profile = profile;
+        this.budgets = budgets;
     }
 
     long line() {
@@ -61,6 +67,16 @@ final class OsmXmlHandler extends DefaultHandler {
     private SAXParseException fail(String problem) {
         return new SAXParseException(problem, locator,
                 new InputException(file, locator.getLineNumber(), locator.getColumnNumber(), problem));
+    }
+
+    /** Refuses the element being read when it brings a count past its budget, as {@link PbfBudget} does a block. */
+    private void budget(long count, long budget, String element, String what, InputException.Remedy remedy)
+            throws SAXParseException {
+        if (count > budget) {
+            throw new SAXParseException(what, locator, new InputException(file, locator.getLineNumber(),
+                    locator.getColumnNumber(), "map refused: the " + element + " here brings it to " + count + " "
+                    + what + ", past the budget of " + budget, remedy));
+        }
     }
 
     private long parseId(Attributes a, String element) throws SAXParseException {
@@ -100,6 +116,7 @@ final class OsmXmlHandler extends DefaultHandler {
     public void startElement(String uri, String localName, String qName, Attributes a) throws SAXException {
         switch (qName) {
             case "node" -> {
+                budget(nodeCount + 1, budgets.maxNodes(), "node", "nodes", InputException.Remedy.MAP_NODES);
                 long id = parseId(a, "node");
                 double la = parseCoordinate(a, "lat", 90);
                 double lo = parseCoordinate(a, "lon", 180);
@@ -113,6 +130,7 @@ final class OsmXmlHandler extends DefaultHandler {
                 nodeCount++;
             }
             case "way" -> {
+                budget(waysSeen + 1, budgets.maxWays(), "way", "ways", InputException.Remedy.MAP_WAYS);
                 inWay = true;
                 wayLine = locator.getLineNumber();
                 wayColumn = locator.getColumnNumber();
@@ -138,6 +156,9 @@ final class OsmXmlHandler extends DefaultHandler {
                 }
             }
             case "tag" -> {
+                strings += 2;
+                budget(strings, budgets.maxStrings(), "tag", "strings (tag keys and values)",
+                        InputException.Remedy.MAP_STRINGS);
                 String k = inWay || inRelation ? a.getValue("k") : null;
                 if (k != null && inWay) {
                     // the value is read only for the keys the profile looks at
@@ -150,6 +171,8 @@ final class OsmXmlHandler extends DefaultHandler {
                 }
             }
             case "relation" -> {
+                budget(++relationsSeen, budgets.maxRelations(), "relation", "relations",
+                        InputException.Remedy.MAP_RELATIONS);
                 inRelation = true;
                 relationId = parseId(a, "relation");
                 relationTags.clear();

@@ -179,6 +179,7 @@ final class PbfBlock {
         int[] slots = new int[strings];
         for (int i = 0; i < strings; i++) {
             ByteString s = pb.getStringtable().getS(i);
+            PbfBudget.stringHolds(file, block, offset, s.size(), budgets.maxStringBytes());
             table[i] = s.toStringUtf8();
             slots[i] = WayTags.slot(table[i]);
         }

@@ -73,6 +73,15 @@ final class PbfBudget {
         }
     }
 
+    /** Refuses a string-table entry longer than the budget of one string (thread-safe: decoder threads call it). */
+    static void stringHolds(Path file, int block, long offset, int bytes, int budget) {
+        if (bytes > budget) {
+            throw new InputException(file, 0, 0, "map refused: block " + block + " at byte " + offset + " holds a string "
+                    + "of " + bytes + " bytes, past the budget of " + budget + " bytes for one string (OSM allows 255 "
+                    + "characters a value)", InputException.Remedy.MAP_STRING_BYTES);
+        }
+    }
+
     private void check(int block, long offset, long total, long budget, String what, InputException.Remedy remedy) {
         if (total > budget) {
             throw over(file, block, offset, total, budget, what, remedy);

@@ -8,6 +8,7 @@ import io.github.stpiwc.osm.HostileOsm;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -55,5 +56,39 @@ class HostileMapCliTest {
         CliRun ways = CliRun.of("network", "--osm", Fixtures.osm("duplicate_way.osm").toString());
         assertTrue(ways.out().lines().findFirst().orElseThrow()
                 .endsWith("; 2 duplicate way ids (the first copy kept))"), ways.out());
+    }
+
+    @Test
+    void aGzipOfOneAttributeOf768MibIsBadInputInOneLineUnderAHeapOf64Mb(@TempDir Path tmp) throws Exception {
+        Path bomb = tmp.resolve("bomb.osm.gz");
+        HostileOsm.gzipBomb(bomb, 768);
+        Path dir = tmp.resolve("child");
+        long start = System.nanoTime();
+        Process child = ChildCli.start(dir, 64, "network", "--osm", bomb.toString());
+        try {
+            assertTrue(child.waitFor(60, TimeUnit.SECONDS), "the child ended within a minute");
+        } finally {
+            child.destroyForcibly();
+        }
+        double seconds = (System.nanoTime() - start) / 1e9;
+        assertEquals(List.of("stp-iwc: " + bomb + ": map refused: the tag <node> at byte 61 of its XML holds more "
+                + "than 1048576 bytes, its attributes included, past the budget of bytes for one string (OSM allows "
+                + "255 characters a value) (or raise it with --max-map-string-bytes)"), ChildCli.stderr(dir));
+        assertEquals(ExitCodes.BAD_INPUT, child.exitValue());
+        assertTrue(seconds < 30, seconds + " s");
+    }
+
+    @Test
+    void anXmlMapPastABudgetIsBadInputNamingTheBudgetsFlag(@TempDir Path tmp) throws Exception {
+        Path map = Fixtures.osm("one_road.osm");
+        CliRun.of("network", "--osm", map.toString(), "--max-map-nodes", "2").assertFailed(ExitCodes.BAD_INPUT, map,
+                "5:", "map refused: the node here brings it to 3 nodes, past the budget of 2 (or raise it with "
+                        + "--max-map-nodes)");
+        Path twice = tmp.resolve("twice.osm.gz");
+        Path once = tmp.resolve("once.osm.gz");
+        HostileOsm.gzip(map, once);
+        HostileOsm.gzip(once, twice);
+        CliRun.of("network", "--osm", twice.toString()).assertFailed(ExitCodes.BAD_INPUT, twice, "",
+                "gzip-compressed twice");
     }
 }

@@ -2,18 +2,25 @@ package io.github.stpiwc.osm;
 
 import com.google.protobuf.ByteString;
 import crosby.binary.Osmformat;
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Arrays;
 import java.util.Locale;
+import java.util.zip.CRC32;
+import java.util.zip.Deflater;
+import java.util.zip.GZIPOutputStream;
 
 /**
  * Writes the hostile OSM maps of the tests that are too big to keep as fixtures: a road whose name
- * is far longer than OSM allows, in XML and in PBF. The road runs east from (50, 14) for
- * {@link #ROAD_NODES} nodes {@link #STEP_DEG} degrees apart; {@link #tripAlong} writes a trip on it.
+ * is far longer than OSM allows, in XML and in PBF, and gzip bombs of XML. The road runs east from
+ * (50, 14) for {@link #ROAD_NODES} nodes {@link #STEP_DEG} degrees apart; {@link #tripAlong} writes
+ * a trip on it.
  */
 public final class HostileOsm {
 
@@ -80,5 +87,66 @@ public final class HostileOsm {
                     14 + span * i / Math.max(1, fixes - 1)));
         }
         Files.writeString(file, sb.toString());
+    }
+
+    /**
+     * A gzip of OSM XML whose third line is a node with an attribute of {@code mib} MiB of 'a': 768 MiB
+     * make 0.8 MB. Written without deflating every MiB: one MiB of 'a' is deflated after a full flush
+     * (which resets the compressor, so that the same input gives the same bytes) and its bytes are
+     * written {@code mib} times, as deflating each would give them, in a fraction of a second.
+     */
+    public static void gzipBomb(Path file, int mib) throws IOException {
+        byte[] head = ("<?xml version='1.0' encoding='UTF-8'?>\n<osm version=\"0.6\">\n"
+                + "  <node id=\"1\" lat=\"50.0\" lon=\"14.0\" user=\"").getBytes(StandardCharsets.UTF_8);
+        byte[] tail = "\"/>\n</osm>\n".getBytes(StandardCharsets.UTF_8);
+        byte[] chunk = new byte[1 << 20];
+        Arrays.fill(chunk, (byte) 'a');
+        Deflater deflater = new Deflater(9, true);
+        CRC32 crc = new CRC32();
+        try (OutputStream out = Files.newOutputStream(file)) {
+            out.write(new byte[] {0x1f, (byte) 0x8b, 8, 0, 0, 0, 0, 0, 0, (byte) 0xff});
+            out.write(deflate(deflater, head, false));
+            crc.update(head);
+            byte[] once = deflate(deflater, chunk, false);
+            if (!Arrays.equals(once, deflate(deflater, chunk, false))) {
+                throw new IllegalStateException("a full flush does not reset this deflater");
+            }
+            for (int i = 0; i < mib; i++) {
+                out.write(once);
+                crc.update(chunk);
+            }
+            out.write(deflate(deflater, tail, true));
+            crc.update(tail);
+            long size = head.length + (long) mib * chunk.length + tail.length;
+            long c = crc.getValue();
+            out.write(new byte[] {(byte) c, (byte) (c >>> 8), (byte) (c >>> 16), (byte) (c >>> 24), (byte) size,
+                (byte) (size >>> 8), (byte) (size >>> 16), (byte) (size >>> 24)});
+        } finally {
+            deflater.end();
+        }
+    }
+
+    /** The bytes a deflater gives for an input: up to a full flush, or to the stream's end when {@code last}. */
+    private static byte[] deflate(Deflater deflater, byte[] input, boolean last) {
+        deflater.setInput(input);
+        if (last) {
+            deflater.finish();
+        }
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        byte[] buffer = new byte[1 << 16];
+        while (true) {
+            int n = deflater.deflate(buffer, 0, buffer.length, last ? Deflater.NO_FLUSH : Deflater.FULL_FLUSH);
+            out.write(buffer, 0, n);
+            if (last ? deflater.finished() : n < buffer.length && deflater.needsInput()) {
+                return out.toByteArray();
+            }
+        }
+    }
+
+    /** A file gzip-compressed whole, as {@code gzip} makes it. */
+    public static void gzip(Path in, Path out) throws IOException {
+        try (OutputStream o = new GZIPOutputStream(Files.newOutputStream(out))) {
+            Files.copy(in, o);
+        }
     }
 }
