@@ -1,5 +1,6 @@
 package io.github.stpiwc.api;
 
+import io.github.stpiwc.geo.Longitude;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.trajectory.GpsFix;
 import io.github.stpiwc.trajectory.Trajectory;
@@ -32,16 +33,22 @@ public record MapCoverage(int fixes, int outside, boolean fitsSwapped, Envelope 
         int outside = 0;
         int swappedInside = 0;
         for (GpsFix f : trip.fixes()) {
-            if (!box.contains(f.lonDeg(), f.latDeg())) {
+            if (!in(box, f.lonDeg(), f.latDeg())) {
                 outside++;
             }
-            if (box.contains(f.latDeg(), f.lonDeg())) {
+            if (in(box, f.latDeg(), f.lonDeg())) {
                 swappedInside++;
             }
         }
         int n = trip.size();
         boolean swapped = n > 0 && outside > n * (1 - WARN_SHARE) && swappedInside >= n * (1 - WARN_SHARE);
         return new MapCoverage(n, outside, swapped, box);
+    }
+
+    /** Whether a point lies in a box of the roads, whose longitudes run past 180 on a map across the antimeridian. */
+    private static boolean in(Envelope box, double lonDeg, double latDeg) {
+        return !box.isNull() && latDeg >= box.getMinY() && latDeg <= box.getMaxY()
+                && Longitude.within(lonDeg, box.getMinX(), box.getMaxX());
     }
 
     /** The share of the fixes outside the map's roads' bounding box, 0 without fixes [1]. */

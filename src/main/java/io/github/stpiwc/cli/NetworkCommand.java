@@ -1,6 +1,7 @@
 package io.github.stpiwc.cli;
 
 import io.github.stpiwc.api.MapMatching;
+import io.github.stpiwc.geo.Longitude;
 import io.github.stpiwc.network.NetworkSummary;
 import io.github.stpiwc.network.TurnRestrictions;
 import io.github.stpiwc.osm.LoadedNetwork;
@@ -51,8 +52,10 @@ final class NetworkCommand implements Callable<Integer> {
                 load.waysCut(), load.dropped());
         Envelope box = s.extent();
         if (!box.isNull()) {
+            // west to east: across the antimeridian the east edge is the smaller
             out.printf(Locale.ROOT, "bounding box: longitude %.7f to %.7f, latitude %.7f to %.7f [deg]%n",
-                    box.getMinX(), box.getMaxX(), box.getMinY(), box.getMaxY());
+                    Longitude.normalize(box.getMinX()), Longitude.normalize(box.getMaxX()), box.getMinY(),
+                    box.getMaxY());
         }
         out.printf(Locale.ROOT, "oneway segments: %d (%s)%n", s.onewaySegments(), percent(s.onewaySegments(),
                 s.segments()));

@@ -74,8 +74,9 @@ public final class RoadNetwork {
         return t;
     }
 
-    private static Envelope envelopeOf(RoadEdge e) {
-        return new Envelope(e.first().lonDeg(), e.second().lonDeg(), e.first().latDeg(), e.second().latDeg());
+    /** A segment's box, its longitudes unwrapped as the grid's ({@link SegmentGrid#unwrap}). */
+    private Envelope envelopeOf(RoadEdge e) {
+        return new Envelope(grid.minLon(e), grid.maxLon(e), e.first().latDeg(), e.second().latDeg());
     }
 
     /** The turns the map's turn restrictions forbid; {@link TurnRestrictions#NONE} when it has none. */
@@ -150,7 +151,11 @@ public final class RoadNetwork {
         return edges;
     }
 
-    /** The bounding box of the roads, x longitude and y latitude [deg]; empty without segments. */
+    /**
+     * The bounding box of the roads, x longitude and y latitude [deg]; empty without segments. On a
+     * map across the antimeridian its east edge is past 180 (the edge's longitude plus 360): test a
+     * longitude against it with {@link io.github.stpiwc.geo.Longitude#within}.
+     */
     public Envelope extent() {
         return grid.extent();
     }
@@ -163,7 +168,9 @@ public final class RoadNetwork {
     /**
      * Visits every segment whose bounding box meets the given box (degrees), each once; the
      * visitor then decides with exact geometry. With {@link SegmentIndex#NONE} every segment of the
-     * graph is visited, as the thesis's Algorithm 1 (lines 14-20) does.
+     * graph is visited, as the thesis's Algorithm 1 (lines 14-20) does. The box runs east from
+     * {@code minLon} to {@code maxLon}: across the antimeridian when {@code maxLon} is the smaller
+     * (as GeoJSON's boxes do), and either may lie past ±180 (a box grown about a point near it).
      */
     public void visitSegments(double minLon, double minLat, double maxLon, double maxLat, SegmentIndex index,
                               Consumer<RoadEdge> visitor) {
@@ -175,11 +182,42 @@ public final class RoadNetwork {
             }
             case GRID -> grid.query(minLon, minLat, maxLon, maxLat, edges, visitor);
             case STRTREE -> {
-                if (!edges.isEmpty()) {
-                    strTree().query(new Envelope(minLon, maxLon, minLat, maxLat),
-                            item -> visitor.accept((RoadEdge) item));
+                if (!edges.isEmpty() && maxLat >= minLat) {
+                    queryTree(minLon, minLat, maxLon, maxLat, visitor);
                 }
             }
+        }
+    }
+
+    /**
+     * The STR-tree's segments in a box, its longitudes unwrapped as the grid's: the box itself, and
+     * where it runs past the seam (or the map has segments across the seam) the box a turn west and
+     * east, each segment visited in the first of those boxes that its own meets.
+     */
+    private void queryTree(double minLon, double minLat, double maxLon, double maxLat, Consumer<RoadEdge> visitor) {
+        double q0 = grid.queryWest(minLon, maxLon);
+        double q1 = grid.queryEast(minLon, maxLon);
+        STRtree tree = strTree();
+        tree.query(new Envelope(q0, q1, minLat, maxLat), item -> visitor.accept((RoadEdge) item));
+        boolean pastSeam = q1 > grid.seam() + 360;
+        if (pastSeam) {
+            tree.query(new Envelope(q0 - 360, q1 - 360, minLat, maxLat), item -> {
+                RoadEdge e = (RoadEdge) item;
+                if (!SegmentGrid.overlaps(grid.minLon(e), grid.maxLon(e), q0, q1, false)) {
+                    visitor.accept(e);
+                }
+            });
+        }
+        if (grid.anyAcrossSeam()) {
+            tree.query(new Envelope(q0 + 360, q1 + 360, minLat, maxLat), item -> {
+                RoadEdge e = (RoadEdge) item;
+                double lon0 = grid.minLon(e);
+                double lon1 = grid.maxLon(e);
+                if (!SegmentGrid.overlaps(lon0, lon1, q0, q1, false)
+                        && !(pastSeam && SegmentGrid.overlaps(lon0, lon1, q0 - 360, q1 - 360, false))) {
+                    visitor.accept(e);
+                }
+            });
         }
     }
 

@@ -1,6 +1,7 @@
 package io.github.stpiwc.report;
 
 import io.github.stpiwc.geo.LocalFrame;
+import io.github.stpiwc.geo.Longitude;
 import io.github.stpiwc.matching.MatchResult;
 import io.github.stpiwc.matching.MatchedPoint;
 import io.github.stpiwc.network.RoadEdge;
@@ -54,7 +55,7 @@ final class NetworkClip {
         double minLon = box.getMinX();
         double maxLon = box.getMaxX();
         LocalFrame frame = trip.size() == 0 ? LocalFrame.at(0, 0)
-                : LocalFrame.at((minLat + maxLat) / 2, (minLon + maxLon) / 2);
+                : LocalFrame.at((minLat + maxLat) / 2, Longitude.midpoint(minLon, maxLon));
         int[] edgeSlot = new int[network.edges().size()];
         int[] nodeSlot = new int[network.nodes().size()];
         Arrays.fill(edgeSlot, -1);

@@ -1,6 +1,7 @@
 package io.github.stpiwc.stp;
 
 import io.github.stpiwc.geo.LocalFrame;
+import io.github.stpiwc.geo.Longitude;
 import io.github.stpiwc.geo.Planar;
 import io.github.stpiwc.trajectory.GpsFix;
 
@@ -41,7 +42,7 @@ public record StpWindow(LocalFrame frame, double semiMajorM, double halfFocalM, 
             throw new IllegalArgumentException("fixes " + p1.index() + " and " + p2.index()
                     + " are not in time order (dt = " + dt + " s)");
         }
-        LocalFrame frame = LocalFrame.at((p1.latDeg() + p2.latDeg()) / 2, (p1.lonDeg() + p2.lonDeg()) / 2);
+        LocalFrame frame = LocalFrame.at((p1.latDeg() + p2.latDeg()) / 2, Longitude.midpoint(p1.lonDeg(), p2.lonDeg()));
         double x1 = frame.x(p1.lonDeg());
         double y1 = frame.y(p1.latDeg());
         double x2 = frame.x(p2.lonDeg());
@@ -78,10 +79,12 @@ public record StpWindow(LocalFrame frame, double semiMajorM, double halfFocalM, 
         return Math.abs(xM) <= halfWidthM && Math.abs(yM) <= halfHeightM;
     }
 
+    /** The window's west edge, in [-180, 180) [deg]: above {@link #maxLonDeg()} where the window crosses the antimeridian. */
     public double minLonDeg() {
         return frame.lon(-halfWidthM);
     }
 
+    /** The window's east edge, in [-180, 180) [deg]. */
     public double maxLonDeg() {
         return frame.lon(halfWidthM);
     }

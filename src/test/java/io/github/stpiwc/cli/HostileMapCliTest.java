@@ -91,4 +91,68 @@ class HostileMapCliTest {
         CliRun.of("network", "--osm", twice.toString()).assertFailed(ExitCodes.BAD_INPUT, twice, "",
                 "gzip-compressed twice");
     }
+
+    /** A longitude of the antimeridian fixtures moved 166 degrees west, onto the same side of 14 degrees east. */
+    private static String movedOff(String lon) {
+        double v = Double.parseDouble(lon);
+        return String.format(java.util.Locale.ROOT, "%.7f", v > 0 ? v - 166 : v + 360 - 166);
+    }
+
+    @Test
+    void aTripAcrossTheAntimeridianIsMatchedAsTheSameTripMovedOffIt(@TempDir Path tmp) throws Exception {
+        Path map = Fixtures.osm("antimeridian.osm");
+        Path trip = Fixtures.trip("antimeridian_trip.csv");
+        Path out = tmp.resolve("across");
+        CliRun run = CliRun.of("match", "--osm", map.toString(), "--trip", trip.toString(), "--variant", "all",
+                "--no-gpx", "--out", out.toString());
+        assertEquals(ExitCodes.OK, run.exitCode(), run.err());
+        assertEquals("", run.err(), "no fix is outside the map");
+        for (String v : List.of("S0", "GV", "AV", "iwc")) {
+            assertTrue(run.out().contains(v + ":" + " ".repeat(4 - v.length()) + "41 points, 41 matched, 0 unmatched"),
+                    run.out());
+        }
+        assertTrue(run.out().contains("TP:  43 points, 43 matched, 0 unmatched, 0 restarts, route 0.43 km in 1 part"),
+                run.out());
+        List<String> route = Files.readAllLines(CliRun.latest(out).resolve("route.csv"));
+        assertEquals(List.of("variant,part,seq,way_id,segment_index,source_node,target_node,length_m",
+                "TP,1,1,10,0,1,2,106.45", "TP,1,2,10,1,2,3,212.90", "TP,1,3,10,2,3,4,106.45"), route);
+
+        // the same map and trip moved to 14 degrees east give the same matches
+        Path movedMap = tmp.resolve("moved.osm");
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("lon=\"([-0-9.]+)\"").matcher(Files.readString(map));
+        StringBuilder sb = new StringBuilder();
+        while (m.find()) {
+            m.appendReplacement(sb, "lon=\"" + movedOff(m.group(1)) + "\"");
+        }
+        m.appendTail(sb);
+        Files.writeString(movedMap, sb.toString());
+        Path movedTrip = tmp.resolve("moved.csv");
+        List<String> fixes = Files.readAllLines(trip);
+        StringBuilder t = new StringBuilder(fixes.get(0)).append('\n');
+        for (String line : fixes.subList(1, fixes.size())) {
+            String[] f = line.split(",");
+            t.append(f[0]).append(',').append(f[1]).append(',').append(movedOff(f[2])).append(',').append(f[3]).append('\n');
+        }
+        Files.writeString(movedTrip, t.toString());
+        Path movedOut = tmp.resolve("moved");
+        CliRun moved = CliRun.of("match", "--osm", movedMap.toString(), "--trip", movedTrip.toString(), "--variant",
+                "all", "--no-gpx", "--out", movedOut.toString());
+        assertEquals(ExitCodes.OK, moved.exitCode(), moved.err());
+        assertEquals(route, Files.readAllLines(CliRun.latest(movedOut).resolve("route.csv")));
+        List<String> across = Files.readAllLines(CliRun.latest(out).resolve("matches.csv"));
+        List<String> off = Files.readAllLines(CliRun.latest(movedOut).resolve("matches.csv"));
+        assertEquals(off.size(), across.size());
+        for (int i = 1; i < across.size(); i++) {
+            // variant, candidates, way, segment, nodes, status and distances alike; the longitudes apart
+            String[] a = across.get(i).split(",", -1);
+            String[] b = off.get(i).split(",", -1);
+            for (int c : new int[] {0, 4, 5, 6, 7, 8, 9, 11, 15, 18}) {
+                assertEquals(b[c], a[c], "column " + c + " of row " + i + ": " + across.get(i));
+            }
+            if (!a[17].isEmpty()) {
+                double lon = Double.parseDouble(a[17]);
+                assertTrue(lon >= -180 && lon < 180, "snapped longitude in [-180, 180): " + across.get(i));
+            }
+        }
+    }
 }
