@@ -27,7 +27,7 @@ class BadOsmCliTest {
             xxe.osm                   | 2:   | DOCTYPE declarations are refused
             billion_laughs.osm        | 2:   | DOCTYPE declarations are refused
             not_gzip.osm.gz           |      | named .gz but not gzip-compressed
-            truncated.osm.gz          | 1    | corrupt or truncated gzip data
+            truncated.osm.gz          | 3    | corrupt or truncated gzip data
             truncated.osm.pbf         |      | truncated PBF: block 1 at byte 73 ends in its data
             corrupt.osm.pbf           |      | corrupt PBF: block 1 at byte 73: its zlib data is corrupt
             """)
