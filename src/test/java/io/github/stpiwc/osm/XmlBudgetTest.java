@@ -20,14 +20,12 @@ import org.junit.jupiter.params.provider.CsvSource;
  * The budgets of {@link LoadOptions} hold for OSM XML, plain or gzip, as they do for PBF: the bytes
  * as inflated, the nodes, ways, relations and strings, and the bytes of one tag (which the parser
  * would hold whole), each refused in one line naming the file, where (the element's line, or the
- * byte of the XML) and the budget; and gzip
- * that is not one clean stream of members (gzip again inside, bytes after the end) is refused
- * saying so.
+ * byte of the XML) and the budget; and gzip that is not one clean stream of members (gzip again
+ * inside, bytes after the end, a wrong CRC) is refused saying so.
  */
 class XmlBudgetTest {
 
     private static final Path ONE_ROAD = Fixtures.osm("one_road.osm");
-    private static final Path ANDORRA = Path.of("src/test/resources/io/github/stpiwc/osm/andorra.osm.gz");
 
     private static InputException refused(Path map, LoadOptions budgets) {
         InputException e = assertThrows(InputException.class, () -> new OsmReader(RoadProfile.CAR, budgets).load(map));
@@ -146,7 +144,9 @@ class XmlBudgetTest {
     @Test
     void aMapGzippedTwiceIsSaidToBeSoNotNotUtf8(@TempDir Path tmp) throws Exception {
         Path twice = tmp.resolve("map.osm.gz.gz");
-        HostileOsm.gzip(ANDORRA, twice);
+        Path once = tmp.resolve("map.osm.gz");
+        HostileOsm.gzip(ONE_ROAD, once);
+        HostileOsm.gzip(once, twice);
         InputException e = refused(twice, LoadOptions.defaults());
         assertEquals(twice + ": gzip-compressed twice: what it inflates to is gzip again (decompress it once: gunzip -c "
                 + "map.osm.gz.gz > map.osm.gz)", e.getMessage());
