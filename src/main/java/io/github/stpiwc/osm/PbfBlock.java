@@ -42,6 +42,8 @@ final class PbfBlock {
     /** The car turn restrictions of the block's relations, and those not expressible. */
     private final List<TurnRestriction> restrictions = new ArrayList<>(0);
     private int restrictionsNotApplied;
+    /** Tag values of the block cut to OSM's limit ({@link TagValues}). */
+    private long tagValuesCut;
 
     private void node(long id, double latDeg, double lonDeg) {
         if (nodes == nodeIds.length) {
@@ -122,6 +124,11 @@ final class PbfBlock {
         return ways;
     }
 
+    /** Values of the tags read in the block that were cut to OSM's 255 characters. */
+    long tagValuesCut() {
+        return tagValuesCut;
+    }
+
     /** Feeds the block to the builder: its nodes, kept ways and turn restrictions, in block order. */
     void feedTo(RoadNetworkBuilder builder) {
         for (int i = 0; i < nodes; i++) {
@@ -172,6 +179,7 @@ final class PbfBlock {
         int[] slots = new int[strings];
         for (int i = 0; i < strings; i++) {
             ByteString s = pb.getStringtable().getS(i);
+            PbfBudget.stringHolds(file, block, offset, s.size(), budgets.maxStringBytes());
             table[i] = s.toStringUtf8();
             slots[i] = WayTags.slot(table[i]);
         }
@@ -241,6 +249,7 @@ final class PbfBlock {
                 }
             }
         }
+        out.tagValuesCut += tags.valuesCut();
         return out;
     }
 
@@ -264,6 +273,7 @@ final class PbfBlock {
                 tags.set(table[k], table[v]);
             }
         }
+        out.tagValuesCut += tags.valuesCut();
         Boolean only = tags.onlyForCars();
         if (only == null) {
             return;

@@ -3,6 +3,7 @@ package io.github.stpiwc.osm;
 import com.google.protobuf.InvalidProtocolBufferException;
 import crosby.binary.Osmformat;
 import io.github.stpiwc.InputException;
+import io.github.stpiwc.network.DuplicateNodeException;
 import io.github.stpiwc.network.RoadNetworkBuilder;
 import java.io.IOException;
 import java.io.InputStream;
@@ -67,7 +68,7 @@ final class PbfReader {
             return t;
         });
         RoadNetworkBuilder builder = new RoadNetworkBuilder();
-        long[] counts = new long[3]; // nodes seen, ways seen, ways kept
+        long[] counts = new long[4]; // nodes seen, ways seen, ways kept, tag values cut
         PbfBudget budget = new PbfBudget(file, budgets);
         ArrayDeque<Future<PbfBlock>> pending = new ArrayDeque<>();
         long dataBlocks = 0;
@@ -117,7 +118,7 @@ final class PbfReader {
             pool.shutdownNow();
         }
         return OsmReader.finish(file, profile, builder, counts[0], counts[1], counts[2], bytes.getAsLong(),
-                unknownBlocks);
+                unknownBlocks, counts[3]);
     }
 
     /** Refuses a file whose header block requires a feature this reader does not know. */
@@ -153,9 +154,14 @@ final class PbfReader {
             throw new IllegalStateException("cannot decode " + file + ": " + e.getCause(), e.getCause());
         }
         budget.decoded(b);
-        b.feedTo(builder);
+        try {
+            b.feedTo(builder);
+        } catch (DuplicateNodeException e) {
+            throw OsmReader.duplicate(file, 0, 0, e);
+        }
         counts[0] += b.nodes();
         counts[1] += b.waysSeen();
         counts[2] += b.waysKept();
+        counts[3] += b.tagValuesCut();
     }
 }
