@@ -1,5 +1,7 @@
 package io.github.stpiwc.server.page;
 
+import static io.github.stpiwc.Pixels.blend;
+import static io.github.stpiwc.Pixels.count;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -210,30 +212,5 @@ class MatchPageInBrowserTest {
         assertTrue(Double.parseDouble(b[0]) >= m.get(0).asDouble() && Double.parseDouble(b[1]) >= m.get(1).asDouble()
                 && Double.parseDouble(b[2]) <= m.get(2).asDouble() && Double.parseDouble(b[3]) <= m.get(3).asDouble(),
                 "the route " + routeBbox + " within the map " + m);
-    }
-
-    private static int blend(int colour, int under, double alpha) {
-        int out = 0;
-        for (int shift = 16; shift >= 0; shift -= 8) {
-            double c = ((colour >> shift) & 0xff) * alpha + ((under >> shift) & 0xff) * (1 - alpha);
-            out = (out << 8) | (int) Math.round(c);
-        }
-        return out;
-    }
-
-    /** Pixels within {@code tolerance} of {@code rgb} in every channel. */
-    private static int count(BufferedImage img, int rgb, int tolerance) {
-        int n = 0;
-        for (int y = 0; y < img.getHeight(); y++) {
-            for (int x = 0; x < img.getWidth(); x++) {
-                int p = img.getRGB(x, y);
-                if (Math.abs(((p >> 16) & 0xff) - ((rgb >> 16) & 0xff)) <= tolerance
-                        && Math.abs(((p >> 8) & 0xff) - ((rgb >> 8) & 0xff)) <= tolerance
-                        && Math.abs((p & 0xff) - (rgb & 0xff)) <= tolerance) {
-                    n++;
-                }
-            }
-        }
-        return n;
     }
 }
