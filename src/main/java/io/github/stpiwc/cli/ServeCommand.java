@@ -28,7 +28,7 @@ import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
 
 /**
- * {@code serve}: reads the map once and answers matching over HTTP (README, "Serve"): OSRM's match
+ * {@code serve}: reads the map once and answers matching over HTTP (docs/SERVE.md): OSRM's match
  * service, Valhalla's trace_attributes, live vehicle sessions, and a page to see a match.
  */
 @Command(name = "serve", mixinStandardHelpOptions = true, sortOptions = false, modelTransformer = ServeCommand.Parameters.class,

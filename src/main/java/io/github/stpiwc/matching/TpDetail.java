@@ -1,7 +1,7 @@
 package io.github.stpiwc.matching;
 
 /**
- * The figures of TP, the topology-aware strategy (README, "TP: topology beyond the thesis"), for
+ * The figures of TP, the topology-aware strategy (docs/ACCURACY.md, "TP: topology beyond the thesis"), for
  * one point: what its heading term saw, and the road driven to the match.
  *
  * @param aRad the angle a between the heading at the fix and the chosen segment in the direction

@@ -9,7 +9,7 @@ public enum RoadProfile {
     /**
      * Roads a car may drive on, as drivers and GraphHopper's car profile see them: the motor-road
      * highway classes, their links and graded tracks, without the ways closed to cars, with the
-     * directions that cars may take (the rule table is in the README, Inputs).
+     * directions that cars may take (the rule table is in docs/USING.md, Inputs).
      */
     CAR,
     /** Every way with a {@code highway} tag, footways and cycleways included (the thesis's behaviour). */

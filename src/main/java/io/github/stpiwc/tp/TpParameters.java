@@ -4,7 +4,7 @@ import java.io.Serializable;
 
 /**
  * The numbers of the topology-aware strategy TP. Defaults were chosen by measurement on the
- * development tracks (see README.md, "TP: topology beyond the thesis").
+ * development tracks (see docs/ACCURACY.md, "TP: topology beyond the thesis").
  *
  * @param lag               points a match waits for before it is decided: 0, 1 or 2 online;
  *                          {@link #FULL_LAG} for the offline best path over the whole trip

@@ -27,7 +27,7 @@ import org.junit.jupiter.api.io.TempDir;
 
 /**
  * The fleet jar on a real standalone session cluster of separate JVMs, started from Flink's Maven
- * artifacts as README.md's Fleets section says: a JobManager
+ * artifacts as docs/FLEET.md says: a JobManager
  * ({@code StandaloneSessionClusterEntrypoint}) and two TaskManagers ({@code TaskManagerRunner}) of
  * one slot each, all bound to 127.0.0.1, the job submitted with {@code flink run} ({@code CliFrontend}).
  * One TaskManager is killed with SIGKILL mid-stream after a completed checkpoint and a replacement
@@ -40,7 +40,7 @@ class FleetClusterTest {
     private static final Path FLEET_JAR = Path.of("target", "stp-iwc-fleet.jar").toAbsolutePath();
     private static final int COPIES = 10;
 
-    /** The packages Flink's own scripts open to it (the distribution's env.java.opts.all), README.md's too. */
+    /** The packages Flink's own scripts open to it (the distribution's env.java.opts.all), docs/FLEET.md.md's too. */
     static final List<String> JAVA_OPENS = List.of("--add-exports=java.base/sun.net.util=ALL-UNNAMED",
             "--add-exports=java.rmi/sun.rmi.registry=ALL-UNNAMED",
             "--add-exports=java.security.jgss/sun.security.krb5=ALL-UNNAMED",
@@ -116,7 +116,7 @@ class FleetClusterTest {
     }
 
     /**
-     * The cluster's configuration, as README.md gives it: every address 127.0.0.1, fixed JobManager
+     * The cluster's configuration, as docs/FLEET.md gives it: every address 127.0.0.1, fixed JobManager
      * and REST ports, TaskManagers of one slot, a TaskManager declared lost after 2 missed heartbeats.
      */
     private static Path writeConf(Path conf, int rpc, int rest) throws IOException {
