@@ -226,8 +226,9 @@ public final class MatchServer implements AutoCloseable {
             }
             Endpoint chosen = endpoint;
             String contentType = String.valueOf(request.getHeaders().get(HttpHeader.CONTENT_TYPE));
-            java.util.concurrent.ScheduledFuture<?> cutOff = bodyTimer.schedule(
-                    () -> request.fail(new java.util.concurrent.TimeoutException("body too slow")),
+            // a request without a body (most GETs) sets no timer
+            java.util.concurrent.Future<?> cutOff = declared == 0 ? java.util.concurrent.CompletableFuture.completedFuture(null)
+                    : bodyTimer.schedule(() -> request.fail(new java.util.concurrent.TimeoutException("body too slow")),
                     bodyBudgetNanos(declared), TimeUnit.NANOSECONDS);
             Content.Source.asByteArrayAsync(request, (int) Math.min(Integer.MAX_VALUE - 16, limits.maxBodyBytes()))
                     .whenComplete((body, failure) -> {

@@ -3,6 +3,7 @@ package io.github.stpiwc.server;
 import io.github.stpiwc.api.MatchOptions;
 import io.github.stpiwc.network.RoadNetwork;
 import io.github.stpiwc.osm.LoadedNetwork;
+import io.github.stpiwc.tp.TpParameters;
 import io.github.stpiwc.trajectory.TripOptions;
 import java.util.Objects;
 
@@ -22,6 +23,14 @@ public record ServerContext(LoadedNetwork map, MatchOptions options, TripOptions
         Objects.requireNonNull(options, "options");
         Objects.requireNonNull(trips, "trips");
         Objects.requireNonNull(limits, "limits");
+    }
+
+    /**
+     * The options of a request that brings its whole trace at once (OSRM's match, Valhalla's
+     * trace_attributes, the page): TP offline, the best path over the whole trace.
+     */
+    public MatchOptions wholeTrace() {
+        return options.withTp(options.tp().withLag(TpParameters.FULL_LAG));
     }
 
     /** The road network. */

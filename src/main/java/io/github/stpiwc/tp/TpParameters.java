@@ -113,6 +113,12 @@ public record TpParameters(int lag, double radiusM, double sigmaM, double headin
                 detourFactor, minMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, turnCostM, maxWaitS);
     }
 
+    /** The same with another least move: a fix closer than this to the last one used takes its match [m]. */
+    public TpParameters withMinMove(double newMinMoveM) {
+        return new TpParameters(lag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, maxSpeedMps,
+                detourFactor, newMinMoveM, nodeUTurnM, backStepM, sparseSigmaM, sparseGapS, turnCostM, maxWaitS);
+    }
+
     /** The same with another longest wait online [s]. */
     public TpParameters withMaxWait(double newMaxWaitS) {
         return new TpParameters(lag, radiusM, sigmaM, headingWeight, betaM, uTurnPenaltyM, maxSpeedMps,

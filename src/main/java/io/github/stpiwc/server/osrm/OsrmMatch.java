@@ -141,7 +141,7 @@ public final class OsrmMatch {
      * and widen its search to three times the largest where that is wider than the default.
      */
     private MatchOptions options(OsrmQuery q) {
-        TpParameters tp = ctx.options().tp().withLag(TpParameters.FULL_LAG);
+        TpParameters tp = ctx.wholeTrace().tp();
         if (q.radiuses() != null) {
             double[] r = Arrays.stream(q.radiuses()).filter(x -> x > 0).sorted().toArray();
             if (r.length > 0) {

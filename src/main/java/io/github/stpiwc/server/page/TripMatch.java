@@ -9,7 +9,6 @@ import io.github.stpiwc.matching.Strategy;
 import io.github.stpiwc.server.HttpAnswer;
 import io.github.stpiwc.server.HttpCall;
 import io.github.stpiwc.server.ServerContext;
-import io.github.stpiwc.tp.TpParameters;
 import io.github.stpiwc.trajectory.TripOptions;
 import io.github.stpiwc.trajectory.Trajectory;
 import java.io.ByteArrayInputStream;
@@ -59,10 +58,7 @@ final class TripMatch {
             throw Problems.badRequest(Problems.INVALID_QUERY, "input must be file or coordinates, got '" + shorten(input) + "'");
         }
         Trajectory trip = read(body, name, tripOptions(call.param("skip_bad_rows")));
-        MatchOptions options = ctx.options();
-        if (strategy == Strategy.TP) {
-            options = options.withTp(options.tp().withLag(TpParameters.FULL_LAG));
-        }
+        MatchOptions options = ctx.wholeTrace();
         long start = System.nanoTime();
         MatchResult result;
         try {

@@ -110,11 +110,8 @@ public final class TraceAttributes {
             radius = Math.max(radius, req.gpsAccuracyM());
         }
         double minMove = Double.isNaN(req.interpolationM()) ? t.minMoveM() : req.interpolationM();
-        TpParameters tp = new TpParameters(TpParameters.FULL_LAG, Math.max(MIN_RADIUS_M, radius),
-                Math.max(MIN_RADIUS_M, sigma), t.headingWeight(), t.betaM(), t.uTurnPenaltyM(), t.maxSpeedMps(),
-                t.detourFactor(), minMove, t.nodeUTurnM(), t.backStepM(), t.sparseSigmaM(), t.sparseGapS(),
-                t.turnCostM(), t.maxWaitS());
-        return base.withTp(tp);
+        return base.withTp(t.withLag(TpParameters.FULL_LAG)
+                .withGps(Math.max(MIN_RADIUS_M, sigma), Math.max(MIN_RADIUS_M, radius)).withMinMove(minMove));
     }
 
     /** The pieces of a trace: it is broken between two consecutive points farther apart than {@code breakageM}. */
